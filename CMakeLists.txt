@@ -1,0 +1,59 @@
+cmake_minimum_required(VERSION 3.25)
+project(vertisim VERSION 0.1.0 DESCRIPTION "Simulation-optimization of eVTOL vertiport networks under wind" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(VERTISIM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(VERTISIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+include(GNUInstallDirs)
+set(VERTISIM_PLUGIN_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/vertisim/plugins" CACHE STRING "Install folder of plugin libraries")
+# Every in-tree plugin lands here, so the build tree is one plugin folder the host can search.
+set(VERTISIM_BUILD_PLUGIN_DIR "${PROJECT_BINARY_DIR}/plugins")
+
+find_package(Boost 1.74 REQUIRED COMPONENTS filesystem)
+find_package(yaml-cpp REQUIRED)
+find_package(fmt REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+include(cmake/VertisimPlugin.cmake)
+
+add_subdirectory(sdk)
+add_subdirectory(core)
+add_subdirectory(plugins)
+
+if(VERTISIM_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+if(VERTISIM_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(tests/bench)
+endif()
+
+# Package config so that out-of-tree plugins build with find_package(vertisim).
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/vertisimConfig.cmake.in
+  "${PROJECT_BINARY_DIR}/vertisimConfig.cmake"
+  INSTALL_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/vertisim"
+  PATH_VARS VERTISIM_PLUGIN_INSTALL_DIR)
+write_basic_package_version_file("${PROJECT_BINARY_DIR}/vertisimConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion)
+install(FILES "${PROJECT_BINARY_DIR}/vertisimConfig.cmake" "${PROJECT_BINARY_DIR}/vertisimConfigVersion.cmake"
+  cmake/VertisimPlugin.cmake DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/vertisim")
+install(EXPORT vertisimTargets NAMESPACE vertisim:: DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/vertisim")

@@ -1,0 +1,16 @@
+# The SDK: headers a plugin compiles against plus a small library (units, Params, AtomicFile).
+# Standard library only. Linked into the host and into every plugin.
+add_library(vertisim_sdk STATIC
+  src/atomic_file.cpp
+  src/params.cpp
+  src/plugin.cpp
+  src/units.cpp)
+add_library(vertisim::sdk ALIAS vertisim_sdk)
+target_include_directories(vertisim_sdk PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(vertisim_sdk PUBLIC cxx_std_20)
+set_target_properties(vertisim_sdk PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME sdk)
+
+install(TARGETS vertisim_sdk EXPORT vertisimTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -1,0 +1,142 @@
+#pragma once
+// DispatchPolicy: decides which aircraft flies where and when, and when it charges.
+//
+// A policy never touches the simulation directly. On every network event the host hands it a
+// read-only NetworkView and a CommandSink; commands are validated by the host (aircraft exists,
+// is idle at the right vertiport, has the energy for the flight plus reserve, ...). A rejected
+// command returns its reason, is logged and counted, and the run goes on.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "vertisim/sdk/aircraft_model.hpp"
+#include "vertisim/sdk/demand_model.hpp"
+#include "vertisim/sdk/network.hpp"
+#include "vertisim/sdk/plugin.hpp"
+
+namespace vertisim::sdk {
+
+enum class AircraftState : std::uint8_t {
+  idle,  // parked at a vertiport, available
+  charging,
+  boarding,
+  departing,  // taxi out, waiting for and using the FATO
+  flying,
+  holding,   // at the approach fix, waiting for the FATO
+  arriving,  // landing and taxi in
+  deboarding,
+};
+
+constexpr const char* to_string(AircraftState state) {
+  switch (state) {
+    case AircraftState::idle:
+      return "idle";
+    case AircraftState::charging:
+      return "charging";
+    case AircraftState::boarding:
+      return "boarding";
+    case AircraftState::departing:
+      return "departing";
+    case AircraftState::flying:
+      return "flying";
+    case AircraftState::holding:
+      return "holding";
+    case AircraftState::arriving:
+      return "arriving";
+    case AircraftState::deboarding:
+      return "deboarding";
+  }
+  return "unknown";
+}
+
+struct AircraftStatus {
+  int id = -1;
+  AircraftState state = AircraftState::idle;
+  int vertiport = -1;    // where it is, -1 while airborne
+  int destination = -1;  // where it is flying to, -1 when none
+  double soc = 0.0;      // state of charge, fraction of capacity
+  int passengers = 0;
+};
+
+struct FlightEstimate {
+  double duration_s = 0.0;  // gate to gate: departure to arrival at the destination pad
+  double energy_j = 0.0;    // battery energy the flight uses
+  double soc_used = 0.0;    // energy_j as a fraction of capacity
+};
+
+class NetworkView {
+ public:
+  virtual ~NetworkView() = default;
+  virtual double now_s() const = 0;
+  virtual const NetworkInfo& network() const = 0;
+  virtual const AircraftSpec& aircraft_spec() const = 0;
+  virtual int aircraft_count() const = 0;
+  virtual AircraftStatus aircraft(int id) const = 0;
+  // Passengers waiting at `origin` for `destination`, and the arrival time of the one who has
+  // waited longest (NaN when none waits).
+  virtual int waiting_passengers(int origin, int destination) const = 0;
+  virtual double longest_waiting_since_s(int origin, int destination) const = 0;
+  // Time and energy of a flight departing at `departure_s` (wind of that time) with that load.
+  virtual FlightEstimate estimate_flight(int origin, int destination, int passengers,
+                                         double departure_s) const = 0;
+  virtual int free_chargers(int vertiport) const = 0;
+  // Charging time between two SoC values with the scenario's charger model.
+  virtual double charge_time_s(double soc_from, double soc_to) const = 0;
+  // The whole day's passenger requests, as an offline planner would know them.
+  virtual const std::vector<PassengerRequest>& demand() const = 0;
+};
+
+// Fly `aircraft` from where it is to `destination`, boarding up to `max_passengers` of those
+// waiting there for that destination (0: a repositioning flight).
+struct FlyCommand {
+  int aircraft = -1;
+  int destination = -1;
+  int max_passengers = 0;
+};
+
+// Charge `aircraft` at its vertiport until `target_soc` (queues if every charger is busy).
+struct ChargeCommand {
+  int aircraft = -1;
+  double target_soc = 1.0;
+};
+
+struct CommandResult {
+  bool accepted = false;
+  std::string reason;  // why it was rejected
+  explicit operator bool() const { return accepted; }
+};
+
+class CommandSink {
+ public:
+  virtual ~CommandSink() = default;
+  virtual CommandResult fly(const FlyCommand& command) = 0;
+  virtual CommandResult charge(const ChargeCommand& command) = 0;
+  // Ask for a `wakeup` event at time_s (e.g. when the oldest passenger reaches the maximum wait).
+  virtual void wake_at(double time_s) = 0;
+};
+
+enum class NetworkEventType : std::uint8_t {
+  start,              // time 0, before anything happened
+  passenger_arrived,  // vertiport, destination set
+  aircraft_idle,      // aircraft (and vertiport) set: it landed and deboarded, or stopped charging
+  charge_finished,    // aircraft reached its charge target; it is idle again
+  wakeup,             // a time requested with wake_at
+};
+
+struct NetworkEvent {
+  NetworkEventType type = NetworkEventType::start;
+  double time_s = 0.0;
+  int aircraft = -1;
+  int vertiport = -1;
+  int destination = -1;
+};
+
+class VERTISIM_SDK_EXPORT DispatchPolicy : public Plugin {
+ public:
+  static constexpr PluginKind kind = PluginKind::dispatch;
+  virtual void on_event(const NetworkEvent& event, const NetworkView& view,
+                        CommandSink& commands) = 0;
+};
+
+}  // namespace vertisim::sdk

@@ -1,0 +1,54 @@
+#pragma once
+// OutputSink: receives the records of a run (rows of named tables) and its summary.
+//
+// Atomicity: a sink writes into temporary files and makes them visible only in finish() (see
+// AtomicFile), so a failed run never leaves a half-written output; after abort() nothing of
+// this run remains.
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "vertisim/sdk/plugin.hpp"
+
+namespace vertisim::sdk {
+
+using Value = std::variant<std::int64_t, double, std::string>;
+
+struct TableSchema {
+  std::string name;                  // "flights", "passengers", "events", ...
+  std::vector<std::string> columns;  // with units in the name where one applies: "duration_s"
+};
+
+struct RunInfo {
+  ScenarioInfo scenario;
+  std::string scenario_text;  // the scenario as run (after overrides), for provenance
+  std::string output_dir;     // exists and is writable when begin() is called
+  std::vector<TableSchema> tables;
+};
+
+struct Metric {
+  std::string name;  // "passengers.wait_s.p95"
+  double value = 0.0;
+  std::string unit;  // "s", "1", "kWh", ...
+};
+
+struct RunSummary {
+  std::vector<Metric> metrics;
+};
+
+class VERTISIM_SDK_EXPORT OutputSink : public Plugin {
+ public:
+  static constexpr PluginKind kind = PluginKind::output;
+  virtual void begin(const RunInfo& run) = 0;
+  // One row of table run.tables[table]; values in column order.
+  virtual void row(std::size_t table, std::span<const Value> values) = 0;
+  // Writes the summary and publishes every file of this run.
+  virtual void finish(const RunSummary& summary) = 0;
+  // The run failed: drop everything written so far.
+  virtual void abort() = 0;
+};
+
+}  // namespace vertisim::sdk

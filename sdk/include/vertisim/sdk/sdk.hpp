@@ -1,0 +1,16 @@
+#pragma once
+// Everything a plugin author needs, in one include.
+#include "vertisim/sdk/abi.hpp"
+#include "vertisim/sdk/aircraft_model.hpp"
+#include "vertisim/sdk/atomic_file.hpp"
+#include "vertisim/sdk/charger_model.hpp"
+#include "vertisim/sdk/demand_model.hpp"
+#include "vertisim/sdk/dispatch_policy.hpp"
+#include "vertisim/sdk/geo.hpp"
+#include "vertisim/sdk/log.hpp"
+#include "vertisim/sdk/network.hpp"
+#include "vertisim/sdk/output_sink.hpp"
+#include "vertisim/sdk/params.hpp"
+#include "vertisim/sdk/plugin.hpp"
+#include "vertisim/sdk/units.hpp"
+#include "vertisim/sdk/wind_model.hpp"

@@ -34,6 +34,12 @@ include(cmake/VertisimPlugin.cmake)
 add_subdirectory(sdk)
 add_subdirectory(core)
 add_subdirectory(plugins)
+# `vertisim_all_plugins` builds every shipped plugin (the CLI and integration tests need them).
+get_property(vertisim_shipped_plugins GLOBAL PROPERTY VERTISIM_SHIPPED_PLUGINS)
+add_custom_target(vertisim_all_plugins)
+if(vertisim_shipped_plugins)
+  add_dependencies(vertisim_all_plugins ${vertisim_shipped_plugins})
+endif()
 
 if(VERTISIM_BUILD_TESTS)
   enable_testing()

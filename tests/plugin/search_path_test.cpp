@@ -1,0 +1,50 @@
+#include "plugin/search_path.hpp"
+
+#include <gtest/gtest.h>
+
+namespace vertisim::plugin {
+namespace {
+
+TEST(SearchPath, OrderIsCommandLineEnvironmentScenario) {
+  SearchPathInputs in;
+  in.command_line = {"/cli/a", "/cli/b"};
+  in.environment = "/env/a:/env/b";
+  in.scenario = {"/scenario/a"};
+  in.include_defaults = false;
+  const auto path = plugin_search_path(in);
+  ASSERT_EQ(path.size(), 5u);
+  EXPECT_EQ(path[0].folder, "/cli/a");
+  EXPECT_EQ(path[0].origin, "--plugin-path");
+  EXPECT_EQ(path[1].folder, "/cli/b");
+  EXPECT_EQ(path[2].folder, "/env/a");
+  EXPECT_EQ(path[2].origin, "VERTISIM_PLUGIN_PATH");
+  EXPECT_EQ(path[3].folder, "/env/b");
+  EXPECT_EQ(path[4].folder, "/scenario/a");
+  EXPECT_EQ(path[4].origin, "scenario");
+}
+
+TEST(SearchPath, RepeatedFolderKeepsItsFirstPlaceAndEmptyPartsAreSkipped) {
+  SearchPathInputs in;
+  in.command_line = {"/x"};
+  in.environment = "::/y:/x/./:";
+  in.scenario = {"/y"};
+  in.include_defaults = false;
+  const auto path = plugin_search_path(in);
+  ASSERT_EQ(path.size(), 2u);
+  EXPECT_EQ(path[0].folder, "/x");
+  EXPECT_EQ(path[1].folder, "/y");
+  EXPECT_EQ(path[1].origin, "VERTISIM_PLUGIN_PATH");
+}
+
+TEST(SearchPath, DefaultsEndWithTheBuildTreeWhenItExists) {
+  SearchPathInputs in;
+  in.command_line = {"/cli"};
+  const auto path = plugin_search_path(in);
+  ASSERT_GE(path.size(), 2u);
+  EXPECT_EQ(path[0].folder, "/cli");
+  EXPECT_EQ(path[1].origin, "build tree");
+  EXPECT_EQ(path[1].folder, build_tree_plugin_folder().lexically_normal());
+}
+
+}  // namespace
+}  // namespace vertisim::plugin

@@ -1,0 +1,13 @@
+# The `vertisim` command line and the run pipeline behind it.
+add_library(vertisim_app STATIC commands.cpp progress.cpp scenario_run.cpp)
+target_include_directories(vertisim_app PUBLIC ${PROJECT_SOURCE_DIR}/core)
+target_link_libraries(vertisim_app PUBLIC vertisim_config vertisim_plugin vertisim_network vertisim_geo vertisim_kernel
+  spdlog::spdlog)
+
+add_executable(vertisim main.cpp)
+target_link_libraries(vertisim PRIVATE vertisim_app CLI11::CLI11)
+target_compile_definitions(vertisim PRIVATE VERTISIM_VERSION="${PROJECT_VERSION}")
+set_target_properties(vertisim PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
+# `vertisim` needs the shipped plugins to do anything useful; build them with it.
+add_dependencies(vertisim vertisim_all_plugins)
+install(TARGETS vertisim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,104 @@
+#include "app/commands.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <cstdio>
+
+#include "app/scenario_run.hpp"
+
+namespace vertisim::app {
+
+config::Scenario load(const ScenarioOptions& options) {
+  std::vector<std::string> overrides = options.overrides;
+  if (options.seed) overrides.push_back("seed=" + std::to_string(*options.seed));
+  return config::load_scenario(options.file, overrides);
+}
+
+namespace {
+
+HostOptions host_options(const GlobalOptions& global) {
+  return HostOptions{global.plugin_paths, true};
+}
+
+void print_summary(const config::Scenario& s, const RunReport& r) {
+  std::printf(
+      "scenario %s (seed %llu): %zu vertiports, fleet %d, %zu passengers, %llu events in %.1f ms\n",
+      s.name.c_str(), static_cast<unsigned long long>(s.seed), s.network.vertiports.size(),
+      s.fleet.size, r.passengers, static_cast<unsigned long long>(r.events),
+      r.simulate_wall_s * 1e3);
+  std::size_t width = 0;
+  for (const auto& m : r.summary.metrics) width = std::max(width, m.name.size());
+  for (const auto& m : r.summary.metrics) {
+    std::printf("  %-*s %14.6g %s\n", static_cast<int>(width), m.name.c_str(), m.value,
+                m.unit == "1" ? "" : m.unit.c_str());
+  }
+  if (!r.written.empty()) {
+    std::printf("outputs in %s:\n", r.output_dir.string().c_str());
+    for (const auto& f : r.written) std::printf("  %s\n", f.filename().string().c_str());
+  }
+}
+
+}  // namespace
+
+int run_command(const GlobalOptions& global, const ScenarioOptions& scenario_options,
+                const RunCommandOptions& options) {
+  const config::Scenario scenario = load(scenario_options);
+  const plugin::PluginCatalog catalog = open_catalog(host_options(global), &scenario);
+  ScenarioPlugins plugins = load_plugins(catalog, scenario);
+  RunOptions run;
+  run.output_dir = options.output_dir;
+  run.write_outputs = !options.no_outputs;
+  const RunReport report = run_scenario(scenario, plugins, run);
+  print_summary(scenario, report);
+  return 0;
+}
+
+int validate_command(const GlobalOptions& global, const ScenarioOptions& scenario_options) {
+  const config::Scenario scenario = load(scenario_options);
+  const plugin::PluginCatalog catalog = open_catalog(host_options(global), &scenario);
+  const ScenarioPlugins plugins = load_plugins(catalog, scenario);
+  std::printf(
+      "%s: valid scenario '%s': %zu vertiports, fleet %d, plugins %s %s %s %s %s, %zu output "
+      "sinks\n",
+      scenario_options.file.string().c_str(), scenario.name.c_str(),
+      scenario.network.vertiports.size(), scenario.fleet.size, scenario.wind.name.c_str(),
+      scenario.aircraft.name.c_str(), scenario.charger.name.c_str(), scenario.demand.name.c_str(),
+      scenario.dispatch.name.c_str(), scenario.outputs.size());
+  return 0;
+}
+
+int plugins_command(const GlobalOptions& global, const std::string& scenario_file) {
+  std::optional<config::Scenario> scenario;
+  if (!scenario_file.empty()) scenario = config::load_scenario(scenario_file);
+  const plugin::PluginCatalog catalog =
+      open_catalog(host_options(global), scenario ? &*scenario : nullptr);
+
+  std::printf("search path:\n");
+  for (const auto& f : catalog.folders())
+    std::printf("  %s (%s)\n", f.folder.string().c_str(), f.origin.c_str());
+  std::size_t name_w = 4, version_w = 7;
+  for (const auto& p : catalog.plugins()) {
+    name_w = std::max(name_w, p.name.size());
+    version_w = std::max(version_w, p.version.size());
+  }
+  std::printf("\n%-*s  %-8s  %-*s  %s\n", static_cast<int>(name_w), "NAME", "KIND",
+              static_cast<int>(version_w), "VERSION", "LIBRARY");
+  for (const auto& p : catalog.plugins()) {
+    std::printf("%-*s  %-8s  %-*s  %s\n", static_cast<int>(name_w), p.name.c_str(),
+                sdk::to_string(p.kind), static_cast<int>(version_w), p.version.c_str(),
+                p.library.string().c_str());
+  }
+  for (const auto& p : catalog.plugins()) spdlog::debug("{}: {}", p.name, p.summary);
+  if (!catalog.refusals().empty()) {
+    std::printf("\nrefused libraries:\n");
+    for (const auto& r : catalog.refusals())
+      std::printf("  %s: %s\n", r.library.string().c_str(), r.reason.c_str());
+  }
+  if (!catalog.shadowed().empty()) {
+    std::printf("\nshadowed by a library of the same name earlier in the search path:\n");
+    for (const auto& s : catalog.shadowed()) std::printf("  %s\n", s.string().c_str());
+  }
+  return 0;
+}
+
+}  // namespace vertisim::app

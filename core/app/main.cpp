@@ -1,0 +1,92 @@
+// vertisim: the command line of VertiSim++.
+//
+// Exit codes: 0 success, 1 the run failed (a plugin error, a failed audit, an output that could
+// not be written), 2 bad input (the command line or the scenario).
+
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <iostream>
+
+#include "app/commands.hpp"
+#include "vertisim/sdk/params.hpp"
+
+namespace {
+
+int fail(int code, const std::string& message) {
+  std::fflush(stdout);
+  std::fprintf(stderr, "vertisim: error: %s\n", message.c_str());
+  return code;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace vertisim::app;
+  CLI::App cli{"VertiSim++: simulation-optimization of eVTOL vertiport networks under wind"};
+  cli.require_subcommand(1);
+  cli.fallthrough();  // global options may follow the subcommand too
+  cli.set_version_flag("--version", std::string("vertisim ") + VERTISIM_VERSION);
+
+  GlobalOptions global;
+  cli.add_option("--log-level", global.log_level, "trace, debug, info, warn, error or off")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}))
+      ->capture_default_str();
+  cli.add_option("--plugin-path", global.plugin_paths,
+                 "Folder to search for plugin libraries first (repeatable)");
+
+  ScenarioOptions scenario;
+  auto add_scenario_options = [&](CLI::App* sub) {
+    sub->add_option("scenario", scenario.file, "Scenario YAML file")->required();
+    sub->add_option("--set", scenario.overrides,
+                    "Override a scenario value: key.path=value (repeatable)");
+    sub->add_option("--seed", scenario.seed, "Override the scenario's seed");
+  };
+
+  CLI::App* run = cli.add_subcommand("run", "Simulate a scenario and write its outputs");
+  add_scenario_options(run);
+  RunCommandOptions run_options;
+  run->add_option("-o,--output", run_options.output_dir,
+                  "Output folder (default: the scenario's outputs.dir)");
+  run->add_flag("--no-outputs", run_options.no_outputs, "Simulate without writing any output");
+
+  CLI::App* validate = cli.add_subcommand(
+      "validate", "Check a scenario and its plugins' parameters without running it");
+  add_scenario_options(validate);
+
+  CLI::App* plugins = cli.add_subcommand(
+      "plugins", "List the plugins found, and every library refused with the reason");
+  std::string plugins_scenario;
+  plugins->add_option("--scenario", plugins_scenario,
+                      "Also search the plugins.path of this scenario");
+
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return cli.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return cli.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return cli.exit(e);
+  } catch (const CLI::ParseError& e) {
+    return fail(2, std::string(e.what()) + " (see vertisim --help)");
+  }
+
+  auto logger = spdlog::stderr_color_mt("vertisim");
+  logger->set_pattern("[%l] %v");
+  spdlog::set_default_logger(logger);
+  spdlog::set_level(spdlog::level::from_str(global.log_level));
+
+  try {
+    if (*run) return run_command(global, scenario, run_options);
+    if (*validate) return validate_command(global, scenario);
+    if (*plugins) return plugins_command(global, plugins_scenario);
+  } catch (const vertisim::sdk::ParamError& e) {
+    return fail(2, e.what());
+  } catch (const std::exception& e) {
+    return fail(1, e.what());
+  }
+  return 0;
+}

@@ -1,0 +1,244 @@
+#include "app/scenario_run.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <map>
+#include <tuple>
+
+#include "geo/great_circle.hpp"
+#include "kernel/random_streams.hpp"
+#include "plugin/host_log.hpp"
+
+namespace vertisim::app {
+namespace fs = std::filesystem;
+
+ScenarioPlugins::~ScenarioPlugins() {
+  // Outputs and policies may hold references to models: drop them first, loggers last.
+  outputs.clear();
+  dispatch.reset();
+  demand.reset();
+  charger.reset();
+  aircraft.reset();
+  wind.reset();
+}
+
+std::vector<plugin::SearchFolder> search_path(const HostOptions& options,
+                                              const config::Scenario* scenario) {
+  plugin::SearchPathInputs in;
+  in.command_line = options.plugin_paths;
+  if (options.read_environment) {
+    if (const char* env = std::getenv("VERTISIM_PLUGIN_PATH")) in.environment = env;
+  }
+  if (scenario) in.scenario = scenario->plugin_paths;
+  return plugin::plugin_search_path(in);
+}
+
+plugin::PluginCatalog open_catalog(const HostOptions& options, const config::Scenario* scenario) {
+  plugin::PluginCatalog catalog;
+  catalog.scan(search_path(options, scenario));
+  for (const auto& r : catalog.refusals())
+    spdlog::debug("plugin library refused: {}: {}", r.library.string(), r.reason);
+  return catalog;
+}
+
+namespace {
+
+template <class Interface>
+plugin::PluginInstance<Interface> create(const plugin::PluginCatalog& catalog,
+                                         const config::Scenario& scenario,
+                                         const sdk::ScenarioInfo& info,
+                                         const config::PluginChoice& choice,
+                                         std::vector<std::shared_ptr<spdlog::logger>>& loggers) {
+  const sdk::Params params(choice.params, choice.params_path);
+  loggers.push_back(plugin::make_plugin_logger(choice.instance));
+  const kernel::RandomStreams streams(scenario.seed);
+  const sdk::PluginContext context{params, plugin::make_plugin_log(*loggers.back()), info,
+                                   choice.instance, streams.seed_for("plugin:" + choice.instance)};
+  return catalog.create<Interface>(choice.name, context, choice.mark);
+}
+
+// A first flight model: great-circle distance at the aircraft's cruise airspeed with the
+// along-track wind component at departure, cruise power throughout.
+class CruiseOnlyFlights {
+ public:
+  CruiseOnlyFlights(const config::Scenario& s, const sdk::WindModel& wind,
+                    const sdk::AircraftModel& aircraft, std::string wind_name,
+                    std::string aircraft_name)
+      : network_(s.network),
+        wind_(wind),
+        aircraft_(aircraft),
+        wind_name_(std::move(wind_name)),
+        aircraft_name_(std::move(aircraft_name)) {
+    spec_ = plugin::guarded_call(aircraft_name_, "plugins.aircraft", "spec",
+                                 [&] { return aircraft_.spec(); });
+  }
+
+  sdk::FlightEstimate operator()(int origin, int destination, int passengers, double departure_s) {
+    const auto key = std::make_tuple(origin, destination, passengers,
+                                     static_cast<std::int64_t>(departure_s / 60.0));
+    if (auto it = cache_.find(key); it != cache_.end()) return it->second;
+    const auto& a = network_.vertiports[static_cast<std::size_t>(origin)].position;
+    const auto& b = network_.vertiports[static_cast<std::size_t>(destination)].position;
+    const double distance = geo::distance_m(a, b);
+    const double course = geo::initial_course_rad(a, b);
+    const sdk::WindVector w = plugin::guarded_call(wind_name_, "plugins.wind", "wind", [&] {
+      return wind_.wind({a, 450.0, departure_s});
+    });
+    const double along = w.east * std::sin(course) + w.north * std::cos(course);
+    const double ground_speed = std::max(1.0, spec_.cruise_airspeed_mps + along);
+    sdk::PowerQuery q;
+    q.phase = sdk::FlightPhase::cruise;
+    q.mass_kg = spec_.empty_mass_kg + passengers * spec_.passenger_mass_kg;
+    q.true_airspeed_mps = spec_.cruise_airspeed_mps;
+    const double power = plugin::guarded_call(aircraft_name_, "plugins.aircraft", "power_w",
+                                              [&] { return aircraft_.power_w(q); });
+    sdk::FlightEstimate e;
+    e.duration_s = distance / ground_speed;
+    e.energy_j = power * e.duration_s;
+    e.soc_used = e.energy_j / spec_.battery_capacity_j;
+    cache_.emplace(key, e);
+    return e;
+  }
+
+ private:
+  const sdk::NetworkInfo& network_;
+  const sdk::WindModel& wind_;
+  const sdk::AircraftModel& aircraft_;
+  std::string wind_name_, aircraft_name_;
+  sdk::AircraftSpec spec_;
+  std::map<std::tuple<int, int, int, std::int64_t>, sdk::FlightEstimate> cache_;
+};
+
+void check_demand(const std::vector<sdk::PassengerRequest>& passengers, const config::Scenario& s,
+                  const std::string& plugin) {
+  const int n = static_cast<int>(s.network.vertiports.size());
+  double last = -INFINITY;
+  for (std::size_t i = 0; i < passengers.size(); ++i) {
+    const auto& p = passengers[i];
+    std::string why;
+    if (p.origin < 0 || p.origin >= n || p.destination < 0 || p.destination >= n)
+      why = "unknown vertiport index";
+    else if (p.origin == p.destination)
+      why = "origin equals destination";
+    else if (!(p.arrival_time_s >= 0.0 && p.arrival_time_s < s.horizon_s))
+      why = "arrival time outside [0, horizon)";
+    else if (p.arrival_time_s < last)
+      why = "arrivals not sorted by time";
+    if (!why.empty()) {
+      throw plugin::PluginError("plugin '" + plugin + "' (plugins.demand) returned passenger " +
+                                std::to_string(i) + " with " + why);
+    }
+    last = p.arrival_time_s;
+  }
+}
+
+// Fans rows out to every output sink.
+class SinkFanOut final : public network::RecordSink {
+ public:
+  explicit SinkFanOut(std::vector<plugin::PluginInstance<sdk::OutputSink>>& sinks)
+      : sinks_(sinks) {}
+  void row(std::size_t table, std::span<const sdk::Value> values) override {
+    for (auto& s : sinks_) s.call("row", [&](sdk::OutputSink& sink) { sink.row(table, values); });
+  }
+
+ private:
+  std::vector<plugin::PluginInstance<sdk::OutputSink>>& sinks_;
+};
+
+}  // namespace
+
+ScenarioPlugins load_plugins(const plugin::PluginCatalog& catalog,
+                             const config::Scenario& scenario) {
+  ScenarioPlugins p;
+  const sdk::ScenarioInfo info = scenario.info();
+  p.wind = create<sdk::WindModel>(catalog, scenario, info, scenario.wind, p.loggers);
+  p.aircraft = create<sdk::AircraftModel>(catalog, scenario, info, scenario.aircraft, p.loggers);
+  p.charger = create<sdk::ChargerModel>(catalog, scenario, info, scenario.charger, p.loggers);
+  p.demand = create<sdk::DemandModel>(catalog, scenario, info, scenario.demand, p.loggers);
+  p.dispatch = create<sdk::DispatchPolicy>(catalog, scenario, info, scenario.dispatch, p.loggers);
+  for (const auto& o : scenario.outputs)
+    p.outputs.push_back(create<sdk::OutputSink>(catalog, scenario, info, o, p.loggers));
+  return p;
+}
+
+RunReport run_scenario(const config::Scenario& scenario, ScenarioPlugins& plugins,
+                       const RunOptions& options) {
+  RunReport report;
+  report.output_dir = options.output_dir.value_or(scenario.output_dir);
+  const bool outputs = options.write_outputs && !plugins.outputs.empty();
+
+  network::DayInputs inputs;
+  inputs.network = scenario.network;
+  inputs.aircraft =
+      plugins.aircraft.call("spec", [](const sdk::AircraftModel& a) { return a.spec(); });
+  inputs.fleet.aircraft_per_vertiport = scenario.fleet.placement;
+  inputs.fleet.initial_soc = scenario.fleet.initial_soc;
+  inputs.horizon_s = scenario.horizon_s;
+  inputs.passengers = plugins.demand.call("generate", [&](sdk::DemandModel& d) {
+    return d.generate(scenario.network, scenario.horizon_s);
+  });
+  check_demand(inputs.passengers, scenario, plugins.demand.name());
+  report.passengers = inputs.passengers.size();
+
+  if (outputs) {
+    std::error_code ec;
+    fs::create_directories(report.output_dir, ec);
+    if (ec || !fs::is_directory(report.output_dir)) {
+      throw std::runtime_error("cannot create output folder '" + report.output_dir.string() +
+                               "': " + (ec ? ec.message() : std::string("not a folder")));
+    }
+    sdk::RunInfo run{scenario.info(), scenario.as_yaml(), report.output_dir.string(),
+                     network::DaySimulation::tables()};
+    for (auto& s : plugins.outputs)
+      s.call("begin", [&](sdk::OutputSink& sink) { sink.begin(run); });
+  }
+
+  SinkFanOut fan_out(plugins.outputs);
+  try {
+    CruiseOnlyFlights flights(scenario, *plugins.wind, *plugins.aircraft, plugins.wind.name(),
+                              plugins.aircraft.name());
+    network::DaySimulation day(std::move(inputs), *plugins.dispatch, plugins.dispatch.name(),
+                               *plugins.charger, plugins.charger.name(), std::ref(flights),
+                               outputs ? &fan_out : nullptr);
+    const auto t0 = std::chrono::steady_clock::now();
+    network::DayResult result = day.run();
+    report.simulate_wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    report.summary = std::move(result.summary);
+    report.audit = std::move(result.audit);
+    report.events = result.events;
+    report.summary.metrics.push_back({"simulation.wall_s", report.simulate_wall_s, "s"});
+    if (!report.audit.passed) {
+      std::string all;
+      for (const auto& f : report.audit.failures) all += "\n  " + f;
+      throw std::runtime_error("end-of-run audit failed:" + all);
+    }
+    if (outputs) {
+      for (auto& s : plugins.outputs)
+        s.call("finish", [&](sdk::OutputSink& sink) { sink.finish(report.summary); });
+    }
+  } catch (...) {
+    if (outputs) {
+      for (auto& s : plugins.outputs) {
+        try {
+          s->abort();
+        } catch (...) {
+          // Aborting is best effort; the original error is the one to report.
+        }
+      }
+    }
+    throw;
+  }
+  if (outputs) {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(report.output_dir, ec))
+      report.written.push_back(e.path());
+    std::sort(report.written.begin(), report.written.end());
+  }
+  return report;
+}
+
+}  // namespace vertisim::app

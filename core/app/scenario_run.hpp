@@ -1,0 +1,75 @@
+#pragma once
+// The host's pipeline for one scenario: find plugin libraries, create and configure the
+// scenario's plugins, generate the day's passengers, simulate the day and hand the records and
+// the summary to the output plugins.
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "config/scenario.hpp"
+#include "network/day_simulation.hpp"
+#include "plugin/catalog.hpp"
+#include "vertisim/sdk/sdk.hpp"
+
+namespace spdlog {
+class logger;
+}
+
+namespace vertisim::app {
+
+struct HostOptions {
+  std::vector<std::filesystem::path> plugin_paths;  // --plugin-path, first in the search order
+  bool read_environment = true;                     // honour VERTISIM_PLUGIN_PATH
+};
+
+// The search path for a scenario (or none) and the catalog of every library found on it.
+std::vector<plugin::SearchFolder> search_path(const HostOptions& options,
+                                              const config::Scenario* scenario);
+plugin::PluginCatalog open_catalog(const HostOptions& options, const config::Scenario* scenario);
+
+// Every plugin of a scenario, created and configured. Members are declared so that plugin
+// objects are destroyed before the loggers they write to.
+struct ScenarioPlugins {
+  std::vector<std::shared_ptr<spdlog::logger>> loggers;
+  plugin::PluginInstance<sdk::WindModel> wind;
+  plugin::PluginInstance<sdk::AircraftModel> aircraft;
+  plugin::PluginInstance<sdk::ChargerModel> charger;
+  plugin::PluginInstance<sdk::DemandModel> demand;
+  plugin::PluginInstance<sdk::DispatchPolicy> dispatch;
+  std::vector<plugin::PluginInstance<sdk::OutputSink>> outputs;
+  ScenarioPlugins() = default;
+  ScenarioPlugins(ScenarioPlugins&&) = default;
+  ScenarioPlugins& operator=(ScenarioPlugins&&) = default;
+  ~ScenarioPlugins();
+};
+
+// Creates and configures every plugin the scenario names; throws sdk::ParamError or
+// plugin::PluginError on the first problem.
+ScenarioPlugins load_plugins(const plugin::PluginCatalog& catalog,
+                             const config::Scenario& scenario);
+
+struct RunOptions {
+  std::optional<std::filesystem::path> output_dir;  // overrides outputs.dir
+  bool write_outputs = true;
+};
+
+struct RunReport {
+  sdk::RunSummary summary;
+  network::AuditResult audit;
+  std::uint64_t events = 0;
+  std::size_t passengers = 0;
+  double simulate_wall_s = 0.0;  // the day's simulation alone
+  std::filesystem::path output_dir;
+  std::vector<std::filesystem::path> written;  // files present in output_dir after the run
+};
+
+// Runs the scenario. Outputs are published only when the run and its audit succeed; on any
+// failure every sink is aborted (nothing half-written remains) and the error propagates.
+RunReport run_scenario(const config::Scenario& scenario, ScenarioPlugins& plugins,
+                       const RunOptions& options);
+
+}  // namespace vertisim::app

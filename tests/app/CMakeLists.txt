@@ -1,0 +1,17 @@
+add_executable(cli_test cli_test.cpp)
+target_link_libraries(cli_test PRIVATE GTest::gtest_main)
+target_compile_definitions(cli_test PRIVATE
+  VERTISIM_CLI="$<TARGET_FILE:vertisim>"
+  VERTISIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(cli_test vertisim vertisim_all_plugins)
+gtest_discover_tests(cli_test PROPERTIES ENVIRONMENT "VERTISIM_PLUGIN_PATH=")
+
+# An out-of-tree plugin built against the installed SDK with find_package(vertisim).
+add_test(NAME external_plugin_build
+  COMMAND ${CMAKE_COMMAND}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/external-plugin
+    -DCLI=$<TARGET_FILE:vertisim>
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/external_plugin_test.cmake)
+set_tests_properties(external_plugin_build PROPERTIES TIMEOUT 600)

@@ -1,0 +1,203 @@
+// Smoke tests of the `vertisim` command line: the real binary, the real plugin loader and the
+// shipped plugins, run as a user would.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+Result vertisim(const std::string& arguments) {
+  const std::string command = std::string(VERTISIM_CLI) + " " + arguments + " 2>&1";
+  Result r;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return r;
+  std::array<char, 4096> buffer{};
+  std::size_t n = 0;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.output.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+const std::string kDefaultScenario = std::string(VERTISIM_SOURCE_DIR) + "/scenarios/monterey.yaml";
+
+class TempFolder {
+ public:
+  explicit TempFolder(const std::string& name)
+      : path_(fs::temp_directory_path() / ("vertisim-cli-" + name)) {
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempFolder() {
+    std::error_code ec;
+    fs::permissions(path_, fs::perms::owner_all, fs::perm_options::add, ec);
+    fs::remove_all(path_, ec);
+  }
+  const fs::path& path() const { return path_; }
+  fs::path write(const std::string& name, const std::string& text) const {
+    std::ofstream(path_ / name) << text;
+    return path_ / name;
+  }
+
+ private:
+  fs::path path_;
+};
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string default_scenario_text() {
+  return read(kDefaultScenario);
+}
+
+TEST(Cli, HelpListsTheSubcommands) {
+  const Result r = vertisim("--help");
+  EXPECT_EQ(r.exit_code, 0);
+  for (const char* sub : {"run", "validate", "plugins"})
+    EXPECT_NE(r.output.find(sub), std::string::npos) << sub;
+}
+
+TEST(Cli, UnknownSubcommandIsAUsageError) {
+  const Result r = vertisim("fly-me-to-the-moon");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("vertisim: error:"), std::string::npos) << r.output;
+}
+
+TEST(Cli, PluginsListsEveryKindFromTheBuildTree) {
+  const Result r = vertisim("plugins");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("(build tree)"), std::string::npos) << r.output;
+  for (const char* name :
+       {"wind.calm", "wind.constant", "aircraft.constant_power", "charger.constant_rate",
+        "demand.poisson", "dispatch.first_available", "output.csv", "output.json"}) {
+    EXPECT_NE(r.output.find(name), std::string::npos) << name << "\n" << r.output;
+  }
+  EXPECT_EQ(r.output.find("refused libraries"), std::string::npos) << r.output;
+}
+
+TEST(Cli, PluginsReportsARefusedLibraryWithItsReason) {
+  TempFolder folder("refused");
+  folder.write("libbroken.so", "not a shared object\n");
+  const Result r = vertisim("plugins --plugin-path " + folder.path().string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("refused libraries"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("libbroken.so: not a loadable library"), std::string::npos) << r.output;
+}
+
+TEST(Cli, ValidateAcceptsTheDefaultScenario) {
+  const Result r = vertisim("validate " + kDefaultScenario);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("valid scenario 'monterey-80mi'"), std::string::npos) << r.output;
+}
+
+TEST(Cli, ValidateReportsLineColumnAndKeyPathOfABadValue) {
+  TempFolder folder("bad-value");
+  std::string text = default_scenario_text();
+  const std::string from = "distance: 80 mi";
+  text.replace(text.find(from), from.size(), "distance: 80 furlongs");
+  const fs::path file = folder.write("bad.yaml", text);
+  const Result r = vertisim("validate " + file.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(file.string() + ":"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("network.vertiports.1.from.distance"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("furlongs"), std::string::npos) << r.output;
+}
+
+TEST(Cli, UnknownPluginSuggestsTheClosest) {
+  const Result r =
+      vertisim("validate " + kDefaultScenario + " --set plugins.demand.plugin=demand.poison");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("unknown plugin 'demand.poison'; did you mean 'demand.poisson'?"),
+            std::string::npos)
+      << r.output;
+}
+
+TEST(Cli, UnknownPluginParameterIsRejected) {
+  const Result r =
+      vertisim("validate " + kDefaultScenario + " --set plugins.charger.params.pwer=\"300 kW\"");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("plugins.charger.params.pwer: unknown key 'pwer'; did you mean 'power'?"),
+            std::string::npos)
+      << r.output;
+}
+
+TEST(Cli, MalformedYamlIsOneClearError) {
+  TempFolder folder("malformed");
+  const fs::path file = folder.write("broken.yaml", "name: x\nnetwork: [unclosed\n");
+  const Result r = vertisim("run " + file.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(file.string() + ":"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("terminate"), std::string::npos) << r.output;
+}
+
+TEST(Cli, RunWritesOutputsAndPrintsTheSummary) {
+  TempFolder folder("run");
+  const fs::path out = folder.path() / "out";
+  const Result r = vertisim("run " + kDefaultScenario + " -o " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("passengers.delivered"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(out / "summary.json")) << r.output;
+  EXPECT_TRUE(fs::exists(out / "flights.csv")) << r.output;
+  EXPECT_TRUE(fs::exists(out / "passengers.csv")) << r.output;
+  for (const auto& e : fs::directory_iterator(out)) {
+    EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << "temporary left: " << e.path();
+  }
+}
+
+TEST(Cli, SameSeedGivesByteIdenticalOutputsAndAnotherSeedDoesNot) {
+  TempFolder folder("determinism");
+  const fs::path a = folder.path() / "a", b = folder.path() / "b", c = folder.path() / "c";
+  ASSERT_EQ(vertisim("run " + kDefaultScenario + " -o " + a.string()).exit_code, 0);
+  ASSERT_EQ(vertisim("run " + kDefaultScenario + " -o " + b.string()).exit_code, 0);
+  ASSERT_EQ(vertisim("run " + kDefaultScenario + " --seed 7 -o " + c.string()).exit_code, 0);
+  EXPECT_EQ(read(a / "passengers.csv"), read(b / "passengers.csv"));
+  EXPECT_EQ(read(a / "flights.csv"), read(b / "flights.csv"));
+  EXPECT_NE(read(a / "passengers.csv"), read(c / "passengers.csv"));
+}
+
+TEST(Cli, UnwritableOutputFolderFailsWithoutLeavingFiles) {
+  if (geteuid() == 0) {
+    // root ignores folder permissions: use a path below a regular file instead.
+    TempFolder folder("unwritable-root");
+    const fs::path file = folder.write("a-file", "x");
+    const Result r = vertisim("run " + kDefaultScenario + " -o " + (file / "out").string());
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("cannot create output folder"), std::string::npos) << r.output;
+    return;
+  }
+  TempFolder folder("unwritable");
+  const fs::path out = folder.path() / "out";
+  fs::create_directories(out);
+  fs::permissions(out, fs::perms::owner_read | fs::perms::owner_exec);
+  const Result r = vertisim("run " + kDefaultScenario + " -o " + out.string());
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_TRUE(fs::is_empty(out));
+}
+
+TEST(Cli, SetOverridesAScenarioValue) {
+  TempFolder folder("set");
+  const Result r =
+      vertisim("run " + kDefaultScenario +
+               " --no-outputs --set fleet.size=2 --set 'fleet.placement={A: 1, B: 1}'");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("fleet 2"), std::string::npos) << r.output;
+}
+
+}  // namespace

@@ -1,0 +1,27 @@
+# Installs VertiSim++ into a scratch prefix, builds tests/app/external_plugin against it with
+# find_package(vertisim), and checks that the host finds, loads and configures the plugin.
+function(run)
+  execute_process(COMMAND ${ARGV} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT code EQUAL 0)
+    message(FATAL_ERROR "command failed (${code}): ${ARGV}\n${out}\n${err}")
+  endif()
+  set(last_output "${out}${err}" PARENT_SCOPE)
+endfunction()
+
+file(REMOVE_RECURSE "${WORK_DIR}")
+run(${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${WORK_DIR}/prefix")
+run(${CMAKE_COMMAND} -S "${SOURCE_DIR}/tests/app/external_plugin" -B "${WORK_DIR}/build"
+    "-DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix" -DCMAKE_BUILD_TYPE=Release)
+run(${CMAKE_COMMAND} --build "${WORK_DIR}/build")
+
+run("${CLI}" plugins --plugin-path "${WORK_DIR}/build")
+if(NOT last_output MATCHES "wind.external_gust +wind +0.1.0")
+  message(FATAL_ERROR "the external plugin is not listed:\n${last_output}")
+endif()
+if(last_output MATCHES "refused")
+  message(FATAL_ERROR "a library was refused:\n${last_output}")
+endif()
+
+run("${CLI}" validate "${SOURCE_DIR}/scenarios/monterey.yaml" --plugin-path "${WORK_DIR}/build"
+    --set plugins.wind.plugin=wind.external_gust --set "plugins.wind.params={speed: 15 mph, gust: 3 mph}")
+message(STATUS "external plugin built against the installed SDK and accepted by the host")

@@ -21,7 +21,7 @@ class LoadedLibrary {
 
 namespace {
 
-constexpr int kKindCount = static_cast<int>(sdk::PluginKind::output) + 1;
+constexpr int kKindCount = static_cast<int>(sdk::PluginKind::planner) + 1;
 
 // Boost.DLL puts dlerror's text in parentheses; keep just that, it says what went wrong.
 std::string dlopen_reason(const std::string& what) {

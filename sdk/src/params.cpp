@@ -110,11 +110,21 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
   return row[b.size()];
 }
 
+// "a length", "an energy".
+std::string with_article(Dimension dimension) {
+  const std::string name = to_string(dimension);
+  const bool vowel = std::string_view("aeiou").find(name.front()) != std::string_view::npos;
+  return (vowel ? "an " : "a ") + name;
+}
+
 bool parse_double(std::string_view text, double& out) {
   if (text.empty()) return false;
   const char* first = text.data();
   const char* last = text.data() + text.size();
-  if (*first == '+') ++first;
+  if (*first == '+') {
+    ++first;
+    if (first != last && *first == '-') return false;  // "+-5"
+  }
   const auto [end, ec] = std::from_chars(first, last, out);
   return ec == std::errc() && end == last && std::isfinite(out);
 }
@@ -251,9 +261,13 @@ std::int64_t read_integer(const ParamNode& n, const std::string& path, Range ran
   std::string_view text = n.scalar;
   const char* first = text.data();
   const char* last = text.data() + text.size();
-  if (first != last && *first == '+') ++first;
+  bool two_signs = false;  // "+-5"
+  if (first != last && *first == '+') {
+    ++first;
+    two_signs = first != last && *first == '-';
+  }
   const auto [end, ec] = std::from_chars(first, last, v);
-  if (ec != std::errc() || end != last || first == last) {
+  if (two_signs || ec != std::errc() || end != last || first == last) {
     throw ParamError(n.mark, path, "expected an integer, found " + quoted(n.scalar));
   }
   check_range(n, path, static_cast<double>(v), range);
@@ -263,7 +277,9 @@ std::int64_t read_integer(const ParamNode& n, const std::string& path, Range ran
 double read_quantity(const ParamNode& n, const std::string& path, Dimension dimension,
                      std::string_view plain_unit, Range range) {
   const std::string expected =
-      std::string("a ") + to_string(dimension) + " such as '1 " + std::string(plain_unit) + "'";
+      dimension == Dimension::dimensionless
+          ? std::string("a number")
+          : with_article(dimension) + " such as '1 " + std::string(plain_unit) + "'";
   expect_scalar(n, path, expected);
   std::string why;
   const auto q = parse_quantity(n.scalar, dimension, plain_unit, &why);
@@ -354,8 +370,8 @@ double Params::quantity(std::string_view key, std::string_view fallback, Range r
 
 double Params::require_quantity(std::string_view key, Dimension dimension,
                                 std::string_view plain_unit, Range range) const {
-  return read_quantity(require(key, std::string("a ") + to_string(dimension)), path_of(key),
-                       dimension, plain_unit, range);
+  return read_quantity(require(key, with_article(dimension)), path_of(key), dimension, plain_unit,
+                       range);
 }
 
 double Params::fraction(std::string_view key, double fallback, Range range) const {

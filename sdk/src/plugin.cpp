@@ -4,6 +4,7 @@
 #include "vertisim/sdk/charger_model.hpp"
 #include "vertisim/sdk/demand_model.hpp"
 #include "vertisim/sdk/dispatch_policy.hpp"
+#include "vertisim/sdk/fleet_planner.hpp"
 #include "vertisim/sdk/output_sink.hpp"
 #include "vertisim/sdk/wind_model.hpp"
 

@@ -82,6 +82,13 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
+// "a length", "an energy".
+std::string with_article(Dimension dimension) {
+  const std::string name = to_string(dimension);
+  const bool vowel = std::string_view("aeiou").find(name.front()) != std::string_view::npos;
+  return (vowel ? "an " : "a ") + name;
+}
+
 std::string join(const std::vector<std::string_view>& parts) {
   std::string out;
   for (auto p : parts) {
@@ -148,8 +155,12 @@ std::optional<Quantity> parse_quantity(std::string_view text, Dimension dimensio
   double number = 0.0;
   const char* first = body.data();
   const char* last = body.data() + body.size();
-  // from_chars rejects a leading '+'; accept it as people write "+5 deg".
-  if (*first == '+') ++first;
+  // from_chars rejects a leading '+'; accept it as people write "+5 deg" (but not "+-5").
+  if (*first == '+') {
+    ++first;
+    if (first != last && (*first == '-' || *first == '+'))
+      return fail("'" + std::string(body) + "' does not start with a number");
+  }
   const auto [end, ec] = std::from_chars(first, last, number);
   if (ec != std::errc() || end == first)
     return fail("'" + std::string(body) + "' does not start with a number");
@@ -158,20 +169,22 @@ std::optional<Quantity> parse_quantity(std::string_view text, Dimension dimensio
   const std::string_view unit_text =
       trim(std::string_view(end, static_cast<std::size_t>(last - end)));
   if (unit_text.empty()) {
+    // A pure number has no unit to name: the plain number is the value.
+    if (dimension == Dimension::dimensionless) return Quantity{number, false};
     const auto plain = find_unit(plain_unit);
     if (!plain || plain->dimension != dimension) {
-      return fail("no unit given and no default unit for a " + std::string(to_string(dimension)));
+      return fail("no unit given and no default unit for " + with_article(dimension));
     }
     return Quantity{number * plain->to_si, false};
   }
   const auto unit = find_unit(unit_text);
   if (!unit) {
-    return fail("unknown unit '" + std::string(unit_text) + "' for a " + to_string(dimension) +
+    return fail("unknown unit '" + std::string(unit_text) + "' for " + with_article(dimension) +
                 " (known: " + join(units_of(dimension)) + ")");
   }
   if (unit->dimension != dimension) {
     return fail("'" + std::string(unit_text) + "' is a unit of " + to_string(unit->dimension) +
-                ", expected a " + to_string(dimension) + " (" + join(units_of(dimension)) + ")");
+                ", expected " + with_article(dimension) + " (" + join(units_of(dimension)) + ")");
   }
   return Quantity{number * unit->to_si, true};
 }

@@ -15,8 +15,8 @@ namespace vertisim::sdk {
 inline constexpr std::uint32_t kAbiVersion = 1;
 inline constexpr const char* kManifestSymbol = "vertisim_plugin_manifest";
 
-// The six families of plugins a scenario composes.
-enum class PluginKind : std::uint32_t { wind, aircraft, charger, demand, dispatch, output };
+// The families of plugins a scenario composes.
+enum class PluginKind : std::uint32_t { wind, aircraft, charger, demand, dispatch, output, planner };
 
 // The kind's key in a scenario (`plugins.wind`, ...) and in `vertisim plugins`.
 constexpr const char* to_string(PluginKind kind) {

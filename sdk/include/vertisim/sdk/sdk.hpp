@@ -6,6 +6,7 @@
 #include "vertisim/sdk/charger_model.hpp"
 #include "vertisim/sdk/demand_model.hpp"
 #include "vertisim/sdk/dispatch_policy.hpp"
+#include "vertisim/sdk/fleet_planner.hpp"
 #include "vertisim/sdk/geo.hpp"
 #include "vertisim/sdk/log.hpp"
 #include "vertisim/sdk/network.hpp"

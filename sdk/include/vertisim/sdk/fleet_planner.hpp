@@ -1,0 +1,95 @@
+#pragma once
+// FleetPlanner: the offline optimizer of the paper (§IV-B). Given a day's flight demand and the
+// time-varying flight times and energy use on a grid of time steps and SoC levels, it finds the
+// smallest fleet with a flight and charging schedule that serves the demand, periodically (the
+// state at the end of the day equals the state at its start).
+//
+// The host builds PlanningInputs (from the demand, flight-table and charger plugins) and hands
+// the resulting Plan to the dispatch policy; `vertisim plan` runs the planner alone.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "vertisim/sdk/plugin.hpp"
+
+namespace vertisim::sdk {
+
+// Everything the MILP reads. Indices: vertiports i, j in [0, vertiports); departure steps t in
+// [0, steps); SoC levels k in [0, soc_levels], level 0 = the reserve, level soc_levels = full.
+struct PlanningInputs {
+  int vertiports = 0;
+  int steps = 0;             // time steps in the (periodic) day, e.g. 288
+  double step_s = 300.0;     // length of one step
+  int soc_levels = 0;        // K: number of SoC levels above the reserve
+  double reserve_soc = 0.2;  // SoC of level 0
+  double level_soc = 0.025;  // SoC per level: reserve + K * level_soc = 1
+  // Per (i, j, t), flattened as (i * vertiports + j) * steps + t; zero on the diagonal.
+  std::vector<int> flight_demand;  // f_ij^t: flights that must depart in step t
+  std::vector<int> flight_steps;   // τ_ij^t: steps from departure to availability at j (>= 1), rounded up
+  std::vector<int> flight_levels;  // κ_ij^t: SoC levels used, rounded up
+  // γ_k for k = 1..K, stored at index k-1: seconds to charge from level k-1 to level k.
+  std::vector<double> charge_time_s;
+  std::vector<int> chargers;  // per vertiport; a negative value means no limit
+
+  std::size_t index(int i, int j, int t) const {
+    return (static_cast<std::size_t>(i) * static_cast<std::size_t>(vertiports) + static_cast<std::size_t>(j)) *
+               static_cast<std::size_t>(steps) +
+           static_cast<std::size_t>(t);
+  }
+};
+
+struct PlannedFlight {
+  int origin = 0;
+  int destination = 0;
+  int departure_step = 0;
+  int soc_level = 0;  // level at departure
+  int count = 1;      // aircraft departing together with this level
+};
+
+struct PlannedCharge {
+  int vertiport = 0;
+  int start_step = 0;
+  int from_level = 0;
+  int to_level = 0;
+  int count = 1;
+};
+
+enum class PlanStatus : std::uint8_t { optimal, feasible, infeasible, time_limit_no_solution, error };
+
+constexpr const char* to_string(PlanStatus s) {
+  switch (s) {
+    case PlanStatus::optimal: return "optimal";
+    case PlanStatus::feasible: return "feasible";
+    case PlanStatus::infeasible: return "infeasible";
+    case PlanStatus::time_limit_no_solution: return "time_limit_no_solution";
+    case PlanStatus::error: return "error";
+  }
+  return "unknown";
+}
+
+struct Plan {
+  PlanStatus status = PlanStatus::error;
+  std::string message;  // why infeasible, what limit was hit, ...
+  int fleet_size = 0;
+  // Aircraft idle at step 0 per (vertiport, level), flattened as i * (soc_levels + 1) + k.
+  std::vector<int> initial_idle;
+  std::vector<PlannedFlight> flights;
+  std::vector<PlannedCharge> charges;
+  // Solver statistics.
+  double objective = 0.0;
+  double best_bound = 0.0;
+  double relative_gap = 0.0;
+  double solve_s = 0.0;  // model building included
+  std::int64_t rows = 0;
+  std::int64_t columns = 0;
+  std::int64_t integer_columns = 0;
+};
+
+class VERTISIM_SDK_EXPORT FleetPlanner : public Plugin {
+ public:
+  static constexpr PluginKind kind = PluginKind::planner;
+  virtual Plan plan(const PlanningInputs& inputs) = 0;
+};
+
+}  // namespace vertisim::sdk

@@ -16,23 +16,26 @@ inline constexpr std::uint32_t kAbiVersion = 1;
 inline constexpr const char* kManifestSymbol = "vertisim_plugin_manifest";
 
 // The families of plugins a scenario composes.
-enum class PluginKind : std::uint32_t { wind, aircraft, charger, demand, dispatch, output, planner };
+enum class PluginKind : std::uint32_t {
+  wind,
+  aircraft,
+  charger,
+  demand,
+  dispatch,
+  output,
+  planner
+};
 
 // The kind's key in a scenario (`plugins.wind`, ...) and in `vertisim plugins`.
 constexpr const char* to_string(PluginKind kind) {
   switch (kind) {
-    case PluginKind::wind:
-      return "wind";
-    case PluginKind::aircraft:
-      return "aircraft";
-    case PluginKind::charger:
-      return "charger";
-    case PluginKind::demand:
-      return "demand";
-    case PluginKind::dispatch:
-      return "dispatch";
-    case PluginKind::output:
-      return "output";
+    case PluginKind::wind: return "wind";
+    case PluginKind::aircraft: return "aircraft";
+    case PluginKind::charger: return "charger";
+    case PluginKind::demand: return "demand";
+    case PluginKind::dispatch: return "dispatch";
+    case PluginKind::output: return "output";
+    case PluginKind::planner: return "planner";
   }
   return "unknown";
 }

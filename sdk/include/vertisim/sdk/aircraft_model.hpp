@@ -22,22 +22,14 @@ enum class FlightPhase : std::uint8_t {
 
 constexpr const char* to_string(FlightPhase phase) {
   switch (phase) {
-    case FlightPhase::hover_climb:
-      return "hover_climb";
-    case FlightPhase::climb_transition:
-      return "climb_transition";
-    case FlightPhase::climb:
-      return "climb";
-    case FlightPhase::cruise:
-      return "cruise";
-    case FlightPhase::descent:
-      return "descent";
-    case FlightPhase::descent_transition:
-      return "descent_transition";
-    case FlightPhase::hover_descent:
-      return "hover_descent";
-    case FlightPhase::hold:
-      return "hold";
+    case FlightPhase::hover_climb: return "hover_climb";
+    case FlightPhase::climb_transition: return "climb_transition";
+    case FlightPhase::climb: return "climb";
+    case FlightPhase::cruise: return "cruise";
+    case FlightPhase::descent: return "descent";
+    case FlightPhase::descent_transition: return "descent_transition";
+    case FlightPhase::hover_descent: return "hover_descent";
+    case FlightPhase::hold: return "hold";
   }
   return "unknown";
 }

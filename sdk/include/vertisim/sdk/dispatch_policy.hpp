@@ -30,22 +30,14 @@ enum class AircraftState : std::uint8_t {
 
 constexpr const char* to_string(AircraftState state) {
   switch (state) {
-    case AircraftState::idle:
-      return "idle";
-    case AircraftState::charging:
-      return "charging";
-    case AircraftState::boarding:
-      return "boarding";
-    case AircraftState::departing:
-      return "departing";
-    case AircraftState::flying:
-      return "flying";
-    case AircraftState::holding:
-      return "holding";
-    case AircraftState::arriving:
-      return "arriving";
-    case AircraftState::deboarding:
-      return "deboarding";
+    case AircraftState::idle: return "idle";
+    case AircraftState::charging: return "charging";
+    case AircraftState::boarding: return "boarding";
+    case AircraftState::departing: return "departing";
+    case AircraftState::flying: return "flying";
+    case AircraftState::holding: return "holding";
+    case AircraftState::arriving: return "arriving";
+    case AircraftState::deboarding: return "deboarding";
   }
   return "unknown";
 }

@@ -26,14 +26,16 @@ struct PlanningInputs {
   double level_soc = 0.025;  // SoC per level: reserve + K * level_soc = 1
   // Per (i, j, t), flattened as (i * vertiports + j) * steps + t; zero on the diagonal.
   std::vector<int> flight_demand;  // f_ij^t: flights that must depart in step t
-  std::vector<int> flight_steps;   // τ_ij^t: steps from departure to availability at j (>= 1), rounded up
+  std::vector<int>
+      flight_steps;  // τ_ij^t: steps from departure to availability at j (>= 1), rounded up
   std::vector<int> flight_levels;  // κ_ij^t: SoC levels used, rounded up
   // γ_k for k = 1..K, stored at index k-1: seconds to charge from level k-1 to level k.
   std::vector<double> charge_time_s;
   std::vector<int> chargers;  // per vertiport; a negative value means no limit
 
   std::size_t index(int i, int j, int t) const {
-    return (static_cast<std::size_t>(i) * static_cast<std::size_t>(vertiports) + static_cast<std::size_t>(j)) *
+    return (static_cast<std::size_t>(i) * static_cast<std::size_t>(vertiports) +
+            static_cast<std::size_t>(j)) *
                static_cast<std::size_t>(steps) +
            static_cast<std::size_t>(t);
   }
@@ -55,7 +57,13 @@ struct PlannedCharge {
   int count = 1;
 };
 
-enum class PlanStatus : std::uint8_t { optimal, feasible, infeasible, time_limit_no_solution, error };
+enum class PlanStatus : std::uint8_t {
+  optimal,
+  feasible,
+  infeasible,
+  time_limit_no_solution,
+  error
+};
 
 constexpr const char* to_string(PlanStatus s) {
   switch (s) {

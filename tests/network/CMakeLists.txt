@@ -1,0 +1,3 @@
+add_executable(network_test day_simulation_test.cpp)
+target_link_libraries(network_test PRIVATE vertisim_network GTest::gtest_main)
+gtest_discover_tests(network_test)

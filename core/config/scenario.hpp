@@ -1,0 +1,102 @@
+#pragma once
+// The scenario: what one run simulates, as plain structs in SI units, and its loader.
+//
+// Schema (every key; docs/scenario-reference.md has the long form). Quantities take units as
+// strings ("80 mi", "24 h", "13 deg", "100 %"); a plain number is read in the unit noted.
+//
+//   name: monterey-80mi          required; [A-Za-z0-9_.-]+ (used in output folder names)
+//   description: "..."           optional text
+//   seed: 42                     optional integer 0..2^63-1, default 1 (master random seed)
+//   start: 2019-07-01T00:00:00Z  optional UTC date or date-time of simulation time 0,
+//                                default 2019-01-01 (see time_parse.hpp for the forms)
+//   horizon: 24 h                optional time > 0, plain number = hours, default 24 h
+//   network:                     required
+//     vertiports:                required list of >= 2 maps
+//       - id: A                  required, unique, [A-Za-z0-9_-]+
+//         name: Monterey         optional, default = id
+//         position: {lat: 36.587, lon: -121.843}   degrees (plain numbers), lat in [-90, 90],
+//                                                  lon in [-180, 180]
+//         fato_pads: 1           integer >= 1, default 1
+//         parking_pads: 8        integer >= 0, default 8
+//         chargers: 8            integer 0..parking_pads, default = parking_pads
+//       - id: B                  exactly one of position / from:
+//         from: {vertiport: A, course: 13 deg, distance: 80 mi}
+//                                the point at that great-circle initial course (plain number =
+//                                degrees) and distance (plain number = metres, > 0) from an
+//                                EARLIER vertiport of the list
+//   fleet:                       required
+//     size: 8                    required integer >= 1
+//     initial_soc: 100 %         fraction (0.8 or "80 %"), default 1
+//     placement: {A: 4, B: 4}    optional map vertiport id -> aircraft (integer >= 0), summing to
+//                                size; default: size / count each in list order, the remainder
+//                                one each to the first vertiports
+//   plugins:                     required
+//     path: [../build/plugins]   optional list of plugin folders, relative to the scenario file's
+//                                folder (to the working directory for parse_scenario)
+//     wind:     {plugin: wind.calm, params: {...}}   optional, default wind.calm, no params
+//     aircraft: {plugin: aircraft.<model>, params: {...}}   required
+//     charger:  {plugin: charger.<model>, params: {...}}    required
+//     demand:   {plugin: demand.<model>, params: {...}}     required
+//     dispatch: {plugin: dispatch.<model>, params: {...}}   required
+//   outputs:                     optional
+//     dir: out/monterey          default out/<name>, relative to the working directory
+//     sinks:                     optional list of {plugin: output.<model>, params: {...}}
+//
+// A plugin name is "<kind>.<model>" ([A-Za-z0-9_.-]) and its kind must match its slot. The
+// `params` subtrees are not checked here: each plugin reads (and checks) its own through
+// sdk::Params in configure. Every other key is checked: an unknown key is an error that names
+// the closest valid key. All errors are sdk::ParamError "<file>:<line>:<col>: <key.path>: ...".
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "vertisim/sdk/network.hpp"
+#include "vertisim/sdk/params.hpp"
+#include "vertisim/sdk/plugin.hpp"
+
+namespace vertisim::config {
+
+struct PluginChoice {
+  sdk::PluginKind kind = sdk::PluginKind::wind;
+  std::string name;         // "wind.constant"
+  sdk::ParamNode params;    // the `params:` subtree (an empty map if absent)
+  std::string params_path;  // "plugins.wind.params" / "outputs.sinks.1.params"
+  std::string instance;     // "plugins.wind" / "outputs.sinks.1"
+  sdk::SourceMark mark;     // where the plugin name is written (line 0 for the built-in default)
+};
+
+struct FleetSpec {
+  int size = 0;
+  double initial_soc = 1.0;    // fraction of battery capacity, 0..1
+  std::vector<int> placement;  // aircraft per vertiport index; sums to size
+};
+
+struct Scenario {
+  std::string name, description;
+  std::uint64_t seed = 1;
+  std::int64_t start_unix_s = 0;
+  double horizon_s = 86400.0;
+  sdk::NetworkInfo network;
+  FleetSpec fleet;
+  std::vector<std::filesystem::path> plugin_paths;  // absolute
+  PluginChoice wind, aircraft, charger, demand, dispatch;
+  std::vector<PluginChoice> outputs;
+  std::filesystem::path output_dir;   // as written (relative to the working directory)
+  std::filesystem::path source_file;  // absolute; "" when parsed from text
+  sdk::ParamNode document;            // the whole tree after overrides
+
+  sdk::ScenarioInfo info() const;  // name, source_file, seed, start, horizon
+  std::string as_yaml() const;     // to_yaml(document): the scenario as run
+};
+
+// Reads `file`, applies `overrides` ("key.path=value", see overrides.hpp) in order, validates.
+Scenario load_scenario(const std::filesystem::path& file,
+                       const std::vector<std::string>& overrides = {});
+
+// Validates a tree (after overrides). `file_label` names the source in errors about the document
+// as a whole; relative plugin paths are resolved against the working directory.
+Scenario parse_scenario(sdk::ParamNode document, const std::string& file_label);
+
+}  // namespace vertisim::config

@@ -1,0 +1,38 @@
+#pragma once
+// YAML text <-> sdk::ParamNode, the plain-data tree the rest of the host (and, through
+// sdk::Params, every plugin) reads. yaml-cpp stays behind this header.
+//
+// Parsing rules:
+// - Scalars are kept as the text written (quotes removed, escapes resolved); a plain `~`, `null`
+//   or an empty value becomes a null node. Tags are ignored.
+// - Every node and every map key carries a 1-based SourceMark{file_label, line, column}; a null
+//   value written as `key:` carries the mark of its key.
+// - Map keys must be scalars and unique within their map (a duplicate is an error at the second
+//   occurrence). Map entries keep file order.
+// - Anchors and aliases are resolved into copies; the YAML 1.1 merge key (`<<: *base`, or a list
+//   of aliases) copies the entries of the merged maps that the map does not set itself.
+// - Only one document per text; an empty text is a null node.
+// - Syntax errors are sdk::ParamError "<file>:<line>:<col>: <key.path>: invalid YAML: <message>",
+//   the key path being where the parser was when it failed.
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+#include "vertisim/sdk/params.hpp"
+
+namespace vertisim::config {
+
+// Parses one YAML document. `file_label` goes into every SourceMark ("scenarios/a.yaml", "--set").
+sdk::ParamNode parse_yaml(std::string_view text, const std::string& file_label);
+
+// Reads and parses `file`; the label of the marks is `file` as given. A missing or unreadable
+// file is a ParamError naming the file and the reason.
+sdk::ParamNode load_yaml_file(const std::filesystem::path& file);
+
+// Emits `node` as block-style YAML (short lists and maps of scalars in flow style). Parsing the
+// result gives back the same tree (marks aside): strings that would read as null or that need
+// quoting are quoted.
+std::string to_yaml(const sdk::ParamNode& node);
+
+}  // namespace vertisim::config

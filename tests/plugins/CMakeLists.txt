@@ -1,0 +1,23 @@
+# Unit tests of the reference plugins. Each test builds its plugin class directly from the
+# plugin's <library>_impl target; a plugin missing from this build is skipped with a notice.
+function(vertisim_reference_plugin_test test impl)
+  if(NOT TARGET ${impl})
+    message(STATUS "tests/plugins: ${impl} is not in this build; skipping ${test}")
+    return()
+  endif()
+  add_executable(${test} ${ARGN})
+  target_link_libraries(${test} PRIVATE ${impl} GTest::gtest_main)
+  target_include_directories(${test} PRIVATE "${CMAKE_CURRENT_FUNCTION_LIST_DIR}")
+  gtest_discover_tests(${test} TEST_PREFIX "plugins.")
+endfunction()
+
+vertisim_reference_plugin_test(plugin_constant_power_test vertisim_aircraft_constant_power_impl
+  constant_power_test.cpp)
+vertisim_reference_plugin_test(plugin_constant_rate_test vertisim_charger_constant_rate_impl
+  constant_rate_test.cpp)
+vertisim_reference_plugin_test(plugin_poisson_test vertisim_demand_poisson_impl
+  poisson_test.cpp)
+vertisim_reference_plugin_test(plugin_first_available_test vertisim_dispatch_first_available_impl
+  first_available_test.cpp)
+vertisim_reference_plugin_test(plugin_output_basic_test vertisim_output_basic_impl
+  output_basic_test.cpp)

@@ -38,8 +38,9 @@ function(vertisim_add_plugin name)
     CXX_STANDARD 20 CXX_STANDARD_REQUIRED ON
     CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
     PREFIX "lib")
-  # Refuse undefined symbols at link time rather than at load time.
-  target_link_options(${name} PRIVATE "LINKER:--no-undefined")
+  # Refuse undefined symbols at link time rather than at load time, and keep the symbols of
+  # static libraries linked in (the SDK's) out of the export table: only the manifest hook shows.
+  target_link_options(${name} PRIVATE "LINKER:--no-undefined" "LINKER:--exclude-libs,ALL")
   if(ARG_OUTPUT_DIRECTORY)
     set_target_properties(${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${ARG_OUTPUT_DIRECTORY}")
   elseif(DEFINED VERTISIM_BUILD_PLUGIN_DIR)

@@ -1,10 +1,6 @@
 # Unit tests of the reference plugins. Each test builds its plugin class directly from the
-# plugin's <library>_impl target; a plugin missing from this build is skipped with a notice.
+# plugin's <library>_impl target.
 function(vertisim_reference_plugin_test test impl)
-  if(NOT TARGET ${impl})
-    message(STATUS "tests/plugins: ${impl} is not in this build; skipping ${test}")
-    return()
-  endif()
   add_executable(${test} ${ARGN})
   target_link_libraries(${test} PRIVATE ${impl} GTest::gtest_main)
   target_include_directories(${test} PRIVATE "${CMAKE_CURRENT_FUNCTION_LIST_DIR}")

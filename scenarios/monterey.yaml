@@ -33,7 +33,7 @@ plugins:
     plugin: wind.constant
     params: {speed: 25.5 mph, from: 226 deg}   # the paper's mean speed and predominant direction
   aircraft:
-    plugin: aircraft.constant_power
+    plugin: aircraft.lift_cruise   # the paper's power model (aircraft.constant_power is the minimal one)
   charger:
     plugin: charger.constant_rate
     params: {power: 350 kW, efficiency: 0.9}

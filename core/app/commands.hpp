@@ -36,3 +36,29 @@ int validate_command(const GlobalOptions& global, const ScenarioOptions& scenari
 int plugins_command(const GlobalOptions& global, const std::string& scenario_file);
 
 }  // namespace vertisim::app
+
+namespace vertisim::app {
+
+struct FlyOptions {
+  std::string from, to;      // vertiport ids; default: the first two
+  std::string depart = "0";  // seconds since the scenario start, or a UTC date-time
+  int passengers = 4;
+  double initial_soc = 1.0;
+  std::string format = "table";  // table, csv, json
+  std::string trajectory_file;   // also write the trajectory CSV here
+};
+
+struct FlightTableOptions {
+  std::string period;    // "<start>/<end>" UTC, default the scenario's horizon
+  double step_h = 1.0;   // hours between departures
+  unsigned threads = 0;  // 0: every core
+  int passengers = 4;
+  std::filesystem::path output;  // CSV file; "-" for standard output
+};
+
+int fly_command(const GlobalOptions& global, const ScenarioOptions& scenario,
+                const FlyOptions& options);
+int flight_table_command(const GlobalOptions& global, const ScenarioOptions& scenario,
+                         const FlightTableOptions& options);
+
+}  // namespace vertisim::app

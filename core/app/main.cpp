@@ -62,6 +62,41 @@ int main(int argc, char** argv) {
   plugins->add_option("--scenario", plugins_scenario,
                       "Also search the plugins.path of this scenario");
 
+  CLI::App* fly =
+      cli.add_subcommand("fly", "Fly one flight of a scenario's route and print it phase by phase");
+  add_scenario_options(fly);
+  FlyOptions fly_options;
+  fly->add_option("--from", fly_options.from, "Origin vertiport id (default: the first)");
+  fly->add_option("--to", fly_options.to, "Destination vertiport id (default: the second)");
+  fly->add_option("--depart", fly_options.depart,
+                  "Departure: seconds since the scenario start or a UTC time")
+      ->capture_default_str();
+  fly->add_option("--passengers", fly_options.passengers, "Passengers on board")
+      ->capture_default_str();
+  fly->add_option("--soc", fly_options.initial_soc, "State of charge at take-off, 0..1")
+      ->capture_default_str();
+  fly->add_option("--format", fly_options.format, "table, csv or json")
+      ->check(CLI::IsMember({"table", "csv", "json"}))
+      ->capture_default_str();
+  fly->add_option("--trajectory", fly_options.trajectory_file,
+                  "Also write the trajectory (time, lat, lon, alt, SoC) as CSV");
+
+  CLI::App* table = cli.add_subcommand(
+      "flight-table",
+      "Duration and energy of every route and direction for every departure of a period");
+  add_scenario_options(table);
+  FlightTableOptions table_options;
+  table->add_option("--period", table_options.period,
+                    "<start>/<end> (UTC times or seconds), default the horizon");
+  table->add_option("--step", table_options.step_h, "Hours between departures")
+      ->capture_default_str();
+  table->add_option("--threads", table_options.threads, "Worker threads (0: every core)")
+      ->capture_default_str();
+  table->add_option("--passengers", table_options.passengers, "Passengers on board")
+      ->capture_default_str();
+  table->add_option("-o,--output", table_options.output,
+                    "CSV file to write ('-' or nothing: standard output)");
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -83,6 +118,8 @@ int main(int argc, char** argv) {
     if (*run) return run_command(global, scenario, run_options);
     if (*validate) return validate_command(global, scenario);
     if (*plugins) return plugins_command(global, plugins_scenario);
+    if (*fly) return fly_command(global, scenario, fly_options);
+    if (*table) return flight_table_command(global, scenario, table_options);
   } catch (const vertisim::sdk::ParamError& e) {
     return fail(2, e.what());
   } catch (const std::exception& e) {

@@ -8,7 +8,7 @@
 #include <map>
 #include <tuple>
 
-#include "geo/great_circle.hpp"
+#include "app/flight_estimator.hpp"
 #include "kernel/random_streams.hpp"
 #include "plugin/host_log.hpp"
 
@@ -18,6 +18,7 @@ namespace fs = std::filesystem;
 ScenarioPlugins::~ScenarioPlugins() {
   // Outputs and policies may hold references to models: drop them first, loggers last.
   outputs.clear();
+  planner.reset();
   dispatch.reset();
   demand.reset();
   charger.reset();
@@ -59,58 +60,6 @@ plugin::PluginInstance<Interface> create(const plugin::PluginCatalog& catalog,
                                    choice.instance, streams.seed_for("plugin:" + choice.instance)};
   return catalog.create<Interface>(choice.name, context, choice.mark);
 }
-
-// A first flight model: great-circle distance at the aircraft's cruise airspeed with the
-// along-track wind component at departure, cruise power throughout.
-class CruiseOnlyFlights {
- public:
-  CruiseOnlyFlights(const config::Scenario& s, const sdk::WindModel& wind,
-                    const sdk::AircraftModel& aircraft, std::string wind_name,
-                    std::string aircraft_name)
-      : network_(s.network),
-        wind_(wind),
-        aircraft_(aircraft),
-        wind_name_(std::move(wind_name)),
-        aircraft_name_(std::move(aircraft_name)) {
-    spec_ = plugin::guarded_call(aircraft_name_, "plugins.aircraft", "spec",
-                                 [&] { return aircraft_.spec(); });
-  }
-
-  sdk::FlightEstimate operator()(int origin, int destination, int passengers, double departure_s) {
-    const auto key = std::make_tuple(origin, destination, passengers,
-                                     static_cast<std::int64_t>(departure_s / 60.0));
-    if (auto it = cache_.find(key); it != cache_.end()) return it->second;
-    const auto& a = network_.vertiports[static_cast<std::size_t>(origin)].position;
-    const auto& b = network_.vertiports[static_cast<std::size_t>(destination)].position;
-    const double distance = geo::distance_m(a, b);
-    const double course = geo::initial_course_rad(a, b);
-    const sdk::WindVector w = plugin::guarded_call(wind_name_, "plugins.wind", "wind", [&] {
-      return wind_.wind({a, 450.0, departure_s});
-    });
-    const double along = w.east * std::sin(course) + w.north * std::cos(course);
-    const double ground_speed = std::max(1.0, spec_.cruise_airspeed_mps + along);
-    sdk::PowerQuery q;
-    q.phase = sdk::FlightPhase::cruise;
-    q.mass_kg = spec_.empty_mass_kg + passengers * spec_.passenger_mass_kg;
-    q.true_airspeed_mps = spec_.cruise_airspeed_mps;
-    const double power = plugin::guarded_call(aircraft_name_, "plugins.aircraft", "power_w",
-                                              [&] { return aircraft_.power_w(q); });
-    sdk::FlightEstimate e;
-    e.duration_s = distance / ground_speed;
-    e.energy_j = power * e.duration_s;
-    e.soc_used = e.energy_j / spec_.battery_capacity_j;
-    cache_.emplace(key, e);
-    return e;
-  }
-
- private:
-  const sdk::NetworkInfo& network_;
-  const sdk::WindModel& wind_;
-  const sdk::AircraftModel& aircraft_;
-  std::string wind_name_, aircraft_name_;
-  sdk::AircraftSpec spec_;
-  std::map<std::tuple<int, int, int, std::int64_t>, sdk::FlightEstimate> cache_;
-};
 
 void check_demand(const std::vector<sdk::PassengerRequest>& passengers, const config::Scenario& s,
                   const std::string& plugin) {
@@ -177,6 +126,8 @@ RunReport run_scenario(const config::Scenario& scenario, ScenarioPlugins& plugin
   inputs.fleet.aircraft_per_vertiport = scenario.fleet.placement;
   inputs.fleet.initial_soc = scenario.fleet.initial_soc;
   inputs.horizon_s = scenario.horizon_s;
+  inputs.operations = {scenario.operations.boarding_s, scenario.operations.deboarding_s,
+                       scenario.operations.drain_s};
   inputs.passengers = plugins.demand.call("generate", [&](sdk::DemandModel& d) {
     return d.generate(scenario.network, scenario.horizon_s);
   });
@@ -198,8 +149,8 @@ RunReport run_scenario(const config::Scenario& scenario, ScenarioPlugins& plugin
 
   SinkFanOut fan_out(plugins.outputs);
   try {
-    CruiseOnlyFlights flights(scenario, *plugins.wind, *plugins.aircraft, plugins.wind.name(),
-                              plugins.aircraft.name());
+    FlightEstimator flights(scenario.network, read_profile(scenario.flight_profile), plugins.wind,
+                            plugins.aircraft);
     network::DaySimulation day(std::move(inputs), *plugins.dispatch, plugins.dispatch.name(),
                                *plugins.charger, plugins.charger.name(), std::ref(flights),
                                outputs ? &fan_out : nullptr);

@@ -40,6 +40,7 @@ struct ScenarioPlugins {
   plugin::PluginInstance<sdk::ChargerModel> charger;
   plugin::PluginInstance<sdk::DemandModel> demand;
   plugin::PluginInstance<sdk::DispatchPolicy> dispatch;
+  plugin::PluginInstance<sdk::FleetPlanner> planner;  // when the scenario names one
   std::vector<plugin::PluginInstance<sdk::OutputSink>> outputs;
   ScenarioPlugins() = default;
   ScenarioPlugins(ScenarioPlugins&&) = default;

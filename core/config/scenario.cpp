@@ -80,7 +80,8 @@ void accept_keys(const Params& view, std::initializer_list<std::string_view> key
 }
 
 constexpr std::array kSlots = {PluginKind::wind,   PluginKind::aircraft, PluginKind::charger,
-                               PluginKind::demand, PluginKind::dispatch, PluginKind::output};
+                               PluginKind::demand, PluginKind::dispatch, PluginKind::output,
+                               PluginKind::planner};
 
 // "an aircraft plugin"
 std::string kind_phrase(PluginKind kind) {
@@ -116,7 +117,7 @@ PluginChoice read_plugin(const Params& slot, PluginKind kind, const std::string&
   if (prefix != kind_name) {
     std::string hint =
         "plugin names start with their kind (wind, aircraft, charger, demand, "
-        "dispatch, output)";
+        "dispatch, output, planner)";
     for (PluginKind other : kSlots) {
       if (prefix == sdk::to_string(other)) {
         hint =
@@ -291,7 +292,7 @@ void read_fleet(const Params& fleet, const NetworkInfo& network, FleetSpec& out)
 
 void read_plugins(const Params& plugins, const fs::path& base_dir, const std::string& file_label,
                   Scenario& s) {
-  accept_keys(plugins, {"path", "wind", "aircraft", "charger", "demand", "dispatch"});
+  accept_keys(plugins, {"path", "wind", "aircraft", "charger", "demand", "dispatch", "planner"});
   const std::vector<std::string> folders = plugins.strings("path");
   for (std::size_t i = 0; i < folders.size(); ++i) {
     if (folders[i].empty()) {
@@ -319,6 +320,19 @@ void read_plugins(const Params& plugins, const fs::path& base_dir, const std::st
     }
     *target = read_plugin(plugins.child(key), kind, plugins.path_of(key));
   }
+  if (plugins.has("planner")) {
+    s.planner =
+        read_plugin(plugins.child("planner"), PluginKind::planner, plugins.path_of("planner"));
+  }
+}
+
+void read_operations(const Params& root, Scenario& s) {
+  const auto ops = root.optional_child("operations");
+  if (!ops) return;
+  accept_keys(*ops, {"boarding", "deboarding", "drain"});
+  s.operations.boarding_s = ops->quantity("boarding", "120 s", {0.0, kInf});
+  s.operations.deboarding_s = ops->quantity("deboarding", "120 s", {0.0, kInf});
+  s.operations.drain_s = ops->quantity("drain", "3600 s", {0.0, kInf});
 }
 
 void read_outputs(const Params& root, Scenario& s) {
@@ -354,7 +368,7 @@ Scenario parse(ParamNode document, const std::string& file_label, const fs::path
   }
   const Params root(doc, "");
   accept_keys(root, {"name", "description", "seed", "start", "horizon", "network", "fleet",
-                     "plugins", "outputs"});
+                     "operations", "flight_profile", "plugins", "outputs"});
 
   s.name = root.require_string("name");
   if (!is_word(s.name, "_.-") || s.name == "." || s.name == "..") {
@@ -375,7 +389,19 @@ Scenario parse(ParamNode document, const std::string& file_label, const fs::path
   read_network(root.child("network"), s.network);
   read_fleet(root.child("fleet"), s.network, s.fleet);
   read_plugins(root.child("plugins"), base_dir, file_label, s);
+  read_operations(root, s);
   read_outputs(root, s);
+  // The flight engine reads (and checks) this subtree itself, like a plugin's params.
+  if (const ParamNode* profile = doc.find("flight_profile");
+      profile && profile->type != ParamNode::Type::null) {
+    if (profile->type != ParamNode::Type::map) {
+      throw ParamError(profile->mark, "flight_profile",
+                       "expected a map, found " + describe(*profile));
+    }
+    s.flight_profile = *profile;
+  } else {
+    s.flight_profile = ParamNode::make_map();
+  }
 
   root.check_no_unknown_keys();
   return s;

@@ -30,6 +30,12 @@
 //     placement: {A: 4, B: 4}    optional map vertiport id -> aircraft (integer >= 0), summing to
 //                                size; default: size / count each in list order, the remainder
 //                                one each to the first vertiports
+//   operations:                  optional turnaround times at the vertiports
+//     boarding: 2 min            time > 0 per trip with passengers, plain number = seconds
+//     deboarding: 2 min
+//     drain: 1 h                 after the horizon no passenger arrives; flights still land
+//   flight_profile: {...}        optional: the seven-phase profile (docs/flight-model.md); read
+//                                by the flight engine, which rejects unknown keys
 //   plugins:                     required
 //     path: [../build/plugins]   optional list of plugin folders, relative to the scenario file's
 //                                folder (to the working directory for parse_scenario)
@@ -38,6 +44,7 @@
 //     charger:  {plugin: charger.<model>, params: {...}}    required
 //     demand:   {plugin: demand.<model>, params: {...}}     required
 //     dispatch: {plugin: dispatch.<model>, params: {...}}   required
+//     planner:  {plugin: planner.<model>, params: {...}}    optional (optimizer-driven dispatch)
 //   outputs:                     optional
 //     dir: out/monterey          default out/<name>, relative to the working directory
 //     sinks:                     optional list of {plugin: output.<model>, params: {...}}
@@ -49,6 +56,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -73,6 +81,12 @@ struct FleetSpec {
   std::vector<int> placement;  // aircraft per vertiport index; sums to size
 };
 
+struct OperationsSpec {
+  double boarding_s = 120.0;
+  double deboarding_s = 120.0;
+  double drain_s = 3600.0;
+};
+
 struct Scenario {
   std::string name, description;
   std::uint64_t seed = 1;
@@ -82,6 +96,9 @@ struct Scenario {
   FleetSpec fleet;
   std::vector<std::filesystem::path> plugin_paths;  // absolute
   PluginChoice wind, aircraft, charger, demand, dispatch;
+  std::optional<PluginChoice> planner;
+  OperationsSpec operations;
+  sdk::ParamNode flight_profile;  // the `flight_profile:` subtree (an empty map if absent)
   std::vector<PluginChoice> outputs;
   std::filesystem::path output_dir;   // as written (relative to the working directory)
   std::filesystem::path source_file;  // absolute; "" when parsed from text

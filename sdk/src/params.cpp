@@ -484,6 +484,8 @@ void Params::check_unknown(const ParamNode& node, const std::string& path) const
       std::string hint = guess ? "did you mean '" + *guess + "'?" : std::string();
       if (!known.empty())
         hint += std::string(hint.empty() ? "" : " ") + "(known keys: " + join(known) + ")";
+      else
+        hint = "this map takes no keys";
       throw ParamError(
           e.key_mark.line > 0 ? e.key_mark : (e.value.mark.line > 0 ? e.value.mark : node.mark),
           child_path, "unknown key '" + e.key + "'", hint);

@@ -45,15 +45,15 @@ constexpr bool fires_before(const EventKey& a, const EventKey& b) noexcept {
 /// sequence of keys: swapping the event set never changes a simulation's trace.
 template <class S>
 concept FutureEventSet = std::default_initializable<S> &&
-                         requires(S set, const S& cset, const EventKey& key, std::size_t n) {
-                           set.push(key);
-                           { cset.top() } -> std::same_as<const EventKey&>;
-                           set.pop();
-                           { cset.size() } -> std::same_as<std::size_t>;
-                           { cset.empty() } -> std::same_as<bool>;
-                           set.clear();
-                           set.reserve(n);
-                         };
+    requires(S set, const S& cset, const EventKey& key, std::size_t n) {
+  set.push(key);
+  { cset.top() } -> std::same_as<const EventKey&>;
+  set.pop();
+  { cset.size() } -> std::same_as<std::size_t>;
+  { cset.empty() } -> std::same_as<bool>;
+  set.clear();
+  set.reserve(n);
+};
 
 /// 4-ary implicit min-heap in a std::vector: the default event set. Compared with a binary heap
 /// it is half as deep, and the four children of a node are adjacent in memory, so a sift-down
@@ -82,30 +82,7 @@ class QuaternaryHeapEventSet {
     assert(!heap_.empty());
     const EventKey last = heap_.back();
     heap_.pop_back();
-    const std::size_t n = heap_.size();
-    if (n == 0) return;
-    // Sift the former last key down from the root with a hole.
-    EventKey* const h = heap_.data();
-    std::size_t i = 0;
-    for (;;) {
-      const std::size_t first = kArity * i + 1;
-      if (first >= n) break;
-      std::size_t best = first;
-      if (first + kArity <= n) {
-        // All four children present (the common case): a fixed, branch-predictable scan.
-        if (fires_before(h[first + 1], h[best])) best = first + 1;
-        if (fires_before(h[first + 2], h[best])) best = first + 2;
-        if (fires_before(h[first + 3], h[best])) best = first + 3;
-      } else {
-        for (std::size_t c = first + 1; c < n; ++c) {
-          if (fires_before(h[c], h[best])) best = c;
-        }
-      }
-      if (!fires_before(h[best], last)) break;
-      h[i] = h[best];
-      i = best;
-    }
-    h[i] = last;
+    if (!heap_.empty()) sift_down_from_root(last);
   }
 
   std::size_t size() const noexcept { return heap_.size(); }
@@ -114,6 +91,32 @@ class QuaternaryHeapEventSet {
   void reserve(std::size_t n) { heap_.reserve(n); }
 
  private:
+  // Places key in the hole at the root, moving smaller children up until key's place is found.
+  void sift_down_from_root(const EventKey& key) noexcept {
+    EventKey* const h = heap_.data();
+    const std::size_t n = heap_.size();
+    std::size_t i = 0;
+    for (;;) {
+      const std::size_t first = kArity * i + 1;
+      if (first >= n) break;
+      std::size_t best = first;
+      if (first + kArity <= n) {
+        // All four children present (the common case): a fixed, unrolled scan.
+        if (fires_before(h[first + 1], h[best])) best = first + 1;
+        if (fires_before(h[first + 2], h[best])) best = first + 2;
+        if (fires_before(h[first + 3], h[best])) best = first + 3;
+      } else {
+        for (std::size_t c = first + 1; c < n; ++c) {
+          if (fires_before(h[c], h[best])) best = c;
+        }
+      }
+      if (!fires_before(h[best], key)) break;
+      h[i] = h[best];
+      i = best;
+    }
+    h[i] = key;
+  }
+
   static constexpr std::size_t kArity = 4;
   std::vector<EventKey> heap_;
 };

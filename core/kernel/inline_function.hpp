@@ -37,30 +37,28 @@ class InlineFunction<R(Args...), Capacity> {
   InlineFunction() noexcept = default;
   InlineFunction(std::nullptr_t) noexcept {}  // NOLINT: implicit like std::function
 
+  /// True if InlineFunction can hold a target of type F (besides InlineFunction itself).
+  template <class F>
+  static constexpr bool kAccepts = !std::is_same_v<std::remove_cvref_t<F>, InlineFunction> &&
+                                   std::is_invocable_r_v<R, std::decay_t<F>&, Args...>;
+
   /// Stores a copy (or the moved value) of f. Implicit so that a lambda can be passed where an
   /// InlineFunction is expected.
-  template <class F>
-    requires(!std::is_same_v<std::remove_cvref_t<F>, InlineFunction> &&
-             std::is_invocable_r_v<R, std::decay_t<F>&, Args...>)
+  template <class F, std::enable_if_t<kAccepts<F>, int> = 0>
   InlineFunction(F&& f) {  // NOLINT: implicit on purpose
-    using Target = std::decay_t<F>;
-    static_assert(sizeof(Target) <= Capacity,
-                  "InlineFunction: the callable is larger than the inline buffer. Capture a "
-                  "pointer or an index to the state instead of the state itself.");
-    static_assert(alignof(Target) <= kAlignment,
-                  "InlineFunction: the callable is over-aligned for the inline buffer.");
-    static_assert(std::is_nothrow_move_constructible_v<Target>,
-                  "InlineFunction: the callable must be nothrow move constructible.");
-    if constexpr (std::is_pointer_v<Target> || std::is_member_pointer_v<Target>) {
-      if (f == nullptr) return;  // a null function pointer makes an empty InlineFunction
-    }
-    ::new (static_cast<void*>(buffer_)) Target(std::forward<F>(f));
-    invoke_ = &invoke_target<Target>;
-    if constexpr (!(std::is_trivially_copyable_v<Target> &&
-                    std::is_trivially_destructible_v<Target>)) {
-      manage_ = &manage_target<Target>;
-    }
+    construct(std::forward<F>(f));
   }
+
+  /// Replaces the target with f, constructed in place: unlike `*this = InlineFunction(f)` there
+  /// is no intermediate buffer copy. If constructing the target throws, this is left empty.
+  template <class F, std::enable_if_t<kAccepts<F>, int> = 0>
+  void assign(F&& f) {
+    reset();
+    construct(std::forward<F>(f));
+  }
+
+  /// Same as move assignment, so that generic code can assign() any callable.
+  void assign(InlineFunction&& other) noexcept { *this = std::move(other); }
 
   InlineFunction(InlineFunction&& other) noexcept { take(other); }
 
@@ -102,6 +100,28 @@ class InlineFunction<R(Args...), Capacity> {
   enum class Operation { move_and_destroy_source, destroy };
   using Invoker = R (*)(void*, Args&&...);
   using Manager = void (*)(Operation, void* self, void* source) noexcept;
+
+  // Precondition: this is empty.
+  template <class F>
+  void construct(F&& f) {
+    using Target = std::decay_t<F>;
+    static_assert(sizeof(Target) <= Capacity,
+                  "InlineFunction: the callable is larger than the inline buffer. Capture a "
+                  "pointer or an index to the state instead of the state itself.");
+    static_assert(alignof(Target) <= kAlignment,
+                  "InlineFunction: the callable is over-aligned for the inline buffer.");
+    static_assert(std::is_nothrow_move_constructible_v<Target>,
+                  "InlineFunction: the callable must be nothrow move constructible.");
+    if constexpr (std::is_pointer_v<Target> || std::is_member_pointer_v<Target>) {
+      if (f == nullptr) return;  // a null function pointer makes an empty InlineFunction
+    }
+    ::new (static_cast<void*>(buffer_)) Target(std::forward<F>(f));
+    invoke_ = &invoke_target<Target>;
+    if constexpr (!(std::is_trivially_copyable_v<Target> &&
+                    std::is_trivially_destructible_v<Target>)) {
+      manage_ = &manage_target<Target>;
+    }
+  }
 
   template <class Target>
   static R invoke_target(void* storage, Args&&... args) {

@@ -1,0 +1,320 @@
+#include "grib2_wind.hpp"
+
+#include <eccodes.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <numbers>
+#include <set>
+#include <stdexcept>
+
+#include "wind_time.hpp"
+
+namespace vertisim::plugins {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr std::size_t kMaxScattered = 20000;
+
+struct HandleDeleter {
+  void operator()(codes_handle* h) const { codes_handle_delete(h); }
+};
+using Handle = std::unique_ptr<codes_handle, HandleDeleter>;
+
+struct FileCloser {
+  void operator()(FILE* f) const { std::fclose(f); }
+};
+
+struct Message {
+  std::string where;  // "<file>: message <n>"
+  Handle handle;
+
+  [[noreturn]] void fail(const std::string& what) const {
+    throw std::runtime_error(where + ": " + what);
+  }
+  long get_long(const char* key) const {
+    long v = 0;
+    const int err = codes_get_long(handle.get(), key, &v);
+    if (err != CODES_SUCCESS)
+      fail(std::string("cannot read key '") + key + "': " + codes_get_error_message(err));
+    return v;
+  }
+  long get_long_or(const char* key, long fallback) const {
+    if (!codes_is_defined(handle.get(), key)) return fallback;
+    long v = 0;
+    return codes_get_long(handle.get(), key, &v) == CODES_SUCCESS ? v : fallback;
+  }
+  double get_double(const char* key) const {
+    double v = 0;
+    const int err = codes_get_double(handle.get(), key, &v);
+    if (err != CODES_SUCCESS)
+      fail(std::string("cannot read key '") + key + "': " + codes_get_error_message(err));
+    return v;
+  }
+  std::string get_string(const char* key) const {
+    char buf[256];
+    std::size_t len = sizeof buf;
+    if (codes_get_string(handle.get(), key, buf, &len) != CODES_SUCCESS) return {};
+    return std::string(buf);
+  }
+};
+
+double normalize_lon(double lon) {
+  lon = std::fmod(lon + 180.0, 360.0);
+  if (lon < 0) lon += 360.0;
+  return lon - 180.0;
+}
+
+struct Grid {
+  std::string type;
+  std::vector<double> lats, lons;  // per point, lons in [-180, 180)
+  double cone = 0.0;               // Lambert cone constant
+  double lov_deg = 0.0;
+};
+
+struct Component {
+  std::vector<double> values;
+  bool grid_relative = false;
+  std::string where;
+};
+
+}  // namespace
+
+windfield::WindField read_grib2_wind(const Grib2Options& opt) {
+  if (opt.files.empty()) throw std::runtime_error("wind.grib2: no files given");
+  Grid grid;
+  bool have_grid = false;
+  std::map<double, std::pair<Component, Component>> by_time;  // time → (u, v)
+  std::set<std::pair<double, int>> have;
+
+  for (const std::string& path : opt.files) {
+    std::unique_ptr<FILE, FileCloser> file(std::fopen(path.c_str(), "rb"));
+    if (!file) throw std::runtime_error(path + ": cannot open GRIB2 file");
+    int n = 0;
+    while (true) {
+      int err = 0;
+      codes_handle* raw = codes_handle_new_from_file(nullptr, file.get(), PRODUCT_GRIB, &err);
+      if (raw == nullptr) {
+        if (err != CODES_SUCCESS)
+          throw std::runtime_error(path + ": message " + std::to_string(n + 1) + ": " +
+                                   codes_get_error_message(err));
+        break;
+      }
+      ++n;
+      Message m{path + ": message " + std::to_string(n), Handle(raw)};
+      if (m.get_long_or("editionNumber", 2) != 2) continue;
+      if (m.get_long_or("discipline", -1) != 0 || m.get_long_or("parameterCategory", -1) != 2)
+        continue;
+      const long number = m.get_long_or("parameterNumber", -1);
+      if (number != 2 && number != 3) continue;
+      if (m.get_string("typeOfLevel") != opt.level_type) continue;
+      if (m.get_long_or("level", -1) != opt.level) continue;
+
+      const long date = m.get_long("validityDate");
+      const long hhmm = m.get_long("validityTime");
+      const double t = static_cast<double>(
+          windfield::days_from_civil(date / 10000, (date / 100) % 100, date % 100) * 86400LL +
+          (hhmm / 100) * 3600LL + (hhmm % 100) * 60LL);
+      if (!have.insert({t, static_cast<int>(number)}).second) {
+        m.fail(std::string("a second ") + (number == 2 ? "UGRD" : "VGRD") + " message for " +
+               windfield::format_time(t));
+      }
+
+      std::size_t count = 0;
+      if (codes_get_size(m.handle.get(), "values", &count) != CODES_SUCCESS || count == 0)
+        m.fail("no values");
+      std::vector<double> lats(count), lons(count), values(count);
+      const int gerr = codes_grib_get_data(m.handle.get(), lats.data(), lons.data(), values.data());
+      if (gerr != CODES_SUCCESS)
+        m.fail(std::string("cannot decode the grid: ") + codes_get_error_message(gerr));
+      if (m.get_long_or("bitmapPresent", 0) != 0) {
+        const double missing = m.get_double("missingValue");
+        for (double v : values) {
+          if (v == missing) m.fail("missing values in the wind field (bitmap)");
+        }
+      }
+      for (double v : values) {
+        if (!std::isfinite(v)) m.fail("non-finite wind value");
+      }
+      for (double& lon : lons) lon = normalize_lon(lon);
+
+      const std::string type = m.get_string("gridType");
+      if (!have_grid) {
+        grid.type = type;
+        grid.lats = lats;
+        grid.lons = lons;
+        if (type == "lambert") {
+          const double l1 = m.get_double("Latin1InDegrees") * kDeg;
+          const double l2 = m.get_double("Latin2InDegrees") * kDeg;
+          grid.lov_deg = m.get_double("LoVInDegrees");
+          grid.cone = std::abs(l1 - l2) < 1e-9
+                          ? std::sin(l1)
+                          : std::log(std::cos(l1) / std::cos(l2)) /
+                                std::log(std::tan(std::numbers::pi / 4 + l2 / 2) /
+                                         std::tan(std::numbers::pi / 4 + l1 / 2));
+        }
+        have_grid = true;
+      } else {
+        if (type != grid.type || lats.size() != grid.lats.size())
+          m.fail("grid differs from the first message's (" + grid.type + ", " +
+                 std::to_string(grid.lats.size()) + " points)");
+        for (std::size_t i = 0; i < lats.size(); ++i) {
+          if (std::abs(lats[i] - grid.lats[i]) > 1e-6 || std::abs(lons[i] - grid.lons[i]) > 1e-6)
+            m.fail("grid differs from the first message's at point " + std::to_string(i));
+        }
+      }
+      Component c;
+      c.values = std::move(values);
+      c.grid_relative = m.get_long_or("uvRelativeToGrid", 0) != 0;
+      c.where = m.where;
+      if (c.grid_relative && type != "lambert" && type != "regular_ll" && type != "regular_gg" &&
+          type != "mercator") {
+        m.fail("grid-relative winds on a '" + type + "' grid are not supported");
+      }
+      auto& slot = by_time[t];
+      (number == 2 ? slot.first : slot.second) = std::move(c);
+    }
+  }
+  if (by_time.empty()) {
+    throw std::runtime_error("wind.grib2: no UGRD/VGRD messages at " + opt.level_type + " " +
+                             std::to_string(opt.level) + " in " + opt.files.front() +
+                             (opt.files.size() > 1 ? " and the other files" : ""));
+  }
+  for (const auto& [t, uv] : by_time) {
+    if (uv.first.values.empty() || uv.second.values.empty()) {
+      throw std::runtime_error("wind.grib2: " + windfield::format_time(t) + " has " +
+                               (uv.first.values.empty() ? "VGRD but no UGRD" : "UGRD but no VGRD") +
+                               " (" + (uv.first.values.empty() ? uv.second.where : uv.first.where) +
+                               ")");
+    }
+  }
+
+  // Points kept (crop).
+  std::vector<std::size_t> keep;
+  for (std::size_t i = 0; i < grid.lats.size(); ++i) {
+    if (!opt.crop || (grid.lats[i] >= opt.south_deg && grid.lats[i] <= opt.north_deg &&
+                      grid.lons[i] >= opt.west_deg && grid.lons[i] <= opt.east_deg))
+      keep.push_back(i);
+  }
+  if (keep.empty()) throw std::runtime_error("wind.grib2: no grid point inside the bounds");
+
+  std::vector<double> times;
+  for (const auto& entry : by_time) times.push_back(entry.first);
+
+  // Rectilinear if the kept points form a full lat × lon product (regular_ll grids do).
+  std::set<double> lat_set, lon_set;
+  for (std::size_t i : keep) {
+    lat_set.insert(grid.lats[i]);
+    lon_set.insert(grid.lons[i]);
+  }
+  const bool rect = (grid.type == "regular_ll" || grid.type == "regular_gg") &&
+                    lat_set.size() * lon_set.size() == keep.size();
+  windfield::WindField f;
+  std::vector<std::size_t> slot(keep.size());
+  if (rect) {
+    std::vector<double> lats(lat_set.begin(), lat_set.end()), lons(lon_set.begin(), lon_set.end());
+    f = windfield::WindField::rectilinear(lats, lons, {0.0}, times);
+    for (std::size_t k = 0; k < keep.size(); ++k) {
+      const std::size_t i = keep[k];
+      const auto a = static_cast<std::size_t>(
+          std::lower_bound(lats.begin(), lats.end(), grid.lats[i]) - lats.begin());
+      const auto b = static_cast<std::size_t>(
+          std::lower_bound(lons.begin(), lons.end(), grid.lons[i]) - lons.begin());
+      slot[k] = f.grid_index(a, b);
+    }
+  } else {
+    if (keep.size() > kMaxScattered) {
+      throw std::runtime_error("wind.grib2: " + std::to_string(keep.size()) + " points on a '" +
+                               grid.type + "' grid: give `bounds` to crop it to the region of " +
+                               "interest (at most " + std::to_string(kMaxScattered) + " points)");
+    }
+    std::vector<sdk::GeoPoint> pts;
+    for (std::size_t i : keep) pts.push_back(sdk::GeoPoint{grid.lats[i], grid.lons[i]});
+    f = windfield::WindField::scattered(std::move(pts), {0.0}, times);
+    for (std::size_t k = 0; k < keep.size(); ++k) slot[k] = k;
+  }
+
+  // Rotation angles for grid-relative Lambert winds.
+  std::vector<double> cos_a, sin_a;
+  if (grid.type == "lambert") {
+    for (std::size_t i : keep) {
+      double dl = grid.lons[i] - grid.lov_deg;
+      dl = normalize_lon(dl);
+      const double a = grid.cone * dl * kDeg;
+      cos_a.push_back(std::cos(a));
+      sin_a.push_back(std::sin(a));
+    }
+  }
+  std::size_t record = 0;
+  for (const auto& [t, uv] : by_time) {
+    const bool rotate =
+        grid.type == "lambert" && (uv.first.grid_relative || uv.second.grid_relative);
+    if (uv.first.grid_relative != uv.second.grid_relative) {
+      throw std::runtime_error("wind.grib2: " + windfield::format_time(t) +
+                               ": UGRD and VGRD disagree on grid-relative components");
+    }
+    for (std::size_t k = 0; k < keep.size(); ++k) {
+      const double ug = uv.first.values[keep[k]], vg = uv.second.values[keep[k]];
+      sdk::WindVector w{ug, vg};
+      if (rotate)
+        w = sdk::WindVector{cos_a[k] * ug + sin_a[k] * vg, -sin_a[k] * ug + cos_a[k] * vg};
+      f.set(record, 0, slot[k], w);
+    }
+    ++record;
+  }
+  return f;
+}
+
+void Grib2Wind::configure(const sdk::PluginContext& context) {
+  const sdk::Params& p = context.params;
+  Grib2Options opt;
+  if (p.has("file") && p.has("files")) p.fail("files", "give either 'file' or 'files'");
+  if (p.has("file")) {
+    opt.files.push_back(p.require_string("file"));
+  } else {
+    opt.files = p.strings("files");
+    if (opt.files.empty()) p.fail("files", "at least one GRIB2 file is required");
+  }
+  for (std::string& f : opt.files)
+    f = windfield::resolve_data_path(f, context.scenario.source_file);
+  opt.level_type = p.string("level_type", "heightAboveGround");
+  opt.level = static_cast<long>(p.require_integer("level"));
+  if (const auto b = p.optional_child("bounds")) {
+    opt.crop = true;
+    opt.south_deg = b->require_number("south", {-90.0, 90.0});
+    opt.north_deg = b->require_number("north", {-90.0, 90.0});
+    opt.west_deg = b->require_number("west", {-180.0, 180.0});
+    opt.east_deg = b->require_number("east", {-180.0, 180.0});
+  }
+  const std::string interpolation = p.choice("interpolation", {"linear", "nearest"}, "linear");
+  const int neighbors = static_cast<int>(p.integer("neighbors", 4, {1, 16}));
+  const std::string origin = p.choice("time_origin", {"scenario", "data"}, "scenario");
+  const std::string outside = p.choice("outside_time", {"clamp", "error", "wrap"}, "clamp");
+
+  windfield::WindField f = read_grib2_wind(opt);
+  f.set_interpolation(interpolation == "nearest" ? windfield::Interpolation::nearest
+                                                 : windfield::Interpolation::linear);
+  f.set_neighbors(neighbors);
+  f.set_time_outside(outside == "error"  ? windfield::TimeOutside::error
+                     : outside == "wrap" ? windfield::TimeOutside::wrap
+                                         : windfield::TimeOutside::clamp);
+  origin_ =
+      origin == "data" ? f.times().front() : static_cast<double>(context.scenario.start_unix_s);
+  field_ = std::move(f);
+  if (context.log.enabled(sdk::LogLevel::info)) {
+    context.log.info("wind.grib2: " + std::to_string(field_.records()) + " records (" +
+                     windfield::format_time(field_.times().front()) + " .. " +
+                     windfield::format_time(field_.times().back()) + ") x " +
+                     std::to_string(field_.locations()) + " points from " +
+                     std::to_string(opt.files.size()) + " file(s)");
+  }
+}
+
+sdk::WindVector Grib2Wind::wind(const sdk::WindQuery& q) const {
+  return field_.sample(q.position, q.altitude_m, origin_ + q.time_s);
+}
+
+}  // namespace vertisim::plugins

@@ -1,0 +1,385 @@
+#include "wind_csv.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <set>
+#include <stdexcept>
+#include <string_view>
+#include <tuple>
+#include <vector>
+
+#include "vertisim/sdk/units.hpp"
+#include "vertisim/sdk/wind_model.hpp"
+#include "wind_time.hpp"
+
+namespace vertisim::plugins::windfield {
+namespace {
+
+std::string lower(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
+    s.remove_suffix(1);
+  return s;
+}
+
+void split(std::string_view line, std::vector<std::string_view>& out) {
+  out.clear();
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = line.find(',', start);
+    out.push_back(
+        trim(line.substr(start, comma == std::string_view::npos ? line.npos : comma - start)));
+    if (comma == std::string_view::npos) break;
+    start = comma + 1;
+  }
+}
+
+enum Col { kTime, kLat, kLon, kAlt, kSpeed, kDir, kU, kV, kColCount };
+constexpr const char* kColNames[kColCount] = {"time",  "lat",       "lon", "altitude",
+                                              "speed", "direction", "u",   "v"};
+
+std::optional<Col> column_of(const std::string& name) {
+  if (name == "time") return kTime;
+  if (name == "lat" || name == "latitude") return kLat;
+  if (name == "lon" || name == "longitude") return kLon;
+  if (name == "altitude" || name == "alt") return kAlt;
+  if (name == "speed") return kSpeed;
+  if (name == "direction" || name == "dir" || name == "from") return kDir;
+  if (name == "u") return kU;
+  if (name == "v") return kV;
+  return std::nullopt;
+}
+
+sdk::Dimension dimension_of(Col c) {
+  switch (c) {
+    case kAlt: return sdk::Dimension::length;
+    case kLat:
+    case kLon:
+    case kDir: return sdk::Dimension::angle;
+    default: return sdk::Dimension::speed;
+  }
+}
+
+struct Reader {
+  std::string name;
+  std::size_t line = 0;
+
+  [[noreturn]] void fail(const std::string& what) const {
+    throw std::runtime_error(name + ":" + std::to_string(line) + ": " + what);
+  }
+
+  double unit_factor(Col c, std::string_view unit) const {
+    const auto u = sdk::find_unit(std::string(unit));
+    const sdk::Dimension dim = dimension_of(c);
+    if (!u || u->dimension != dim) {
+      std::string known;
+      for (auto s : sdk::units_of(dim)) known += (known.empty() ? "" : ", ") + std::string(s);
+      fail("unknown unit '" + std::string(unit) + "' for column '" + kColNames[c] +
+           "' (known: " + known + ")");
+    }
+    if ((c == kLat || c == kLon) && u->symbol != "deg")
+      fail("column '" + std::string(kColNames[c]) + "' must be in degrees");
+    return u->to_si;
+  }
+
+  double number(std::string_view field, Col c) const {
+    if (field.empty()) fail("missing value in column '" + std::string(kColNames[c]) + "'");
+    double v = 0.0;
+    const char* first = field.data();
+    const char* last = field.data() + field.size();
+    if (*first == '+') ++first;
+    const auto [end, ec] = std::from_chars(first, last, v);
+    if (ec != std::errc() || end != last)
+      fail("column '" + std::string(kColNames[c]) + "': '" + std::string(field) +
+           "' is not a number");
+    if (!std::isfinite(v))
+      fail("column '" + std::string(kColNames[c]) + "': '" + std::string(field) +
+           "' is not a finite number");
+    return v;
+  }
+};
+
+using Key = std::tuple<double, double, double>;  // lat, lon, altitude (SI)
+
+}  // namespace
+
+WindField read_wind_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open wind file");
+  return read_wind_csv(in, path);
+}
+
+WindField read_wind_csv(std::istream& in, const std::string& name) {
+  Reader r{name, 0};
+  std::string text;
+  std::vector<std::string_view> fields;
+  int index[kColCount];
+  std::fill(std::begin(index), std::end(index), -1);
+  double factor[kColCount];
+  std::fill(std::begin(factor), std::end(factor), 1.0);
+  std::string comment_unit[kColCount];
+  bool have_header = false;
+  std::size_t columns = 0;
+  bool polar = true;
+
+  // First time group: the point set.
+  std::vector<Key> first_keys;
+  std::set<Key> first_set;
+  std::vector<std::size_t> first_slot;  // slot of the first time's i-th row
+  std::vector<sdk::WindVector> group;   // this time's values, slot order
+  std::vector<char> seen;
+  std::map<Key, std::size_t> slot_of;  // after the first group
+  std::vector<Key> slot_keys;
+  std::size_t slots = 0;
+  std::vector<double> times;
+  std::vector<float> u_all, v_all;
+  std::size_t expected = 0;  // fast path: rows in the first group's order
+  std::size_t group_count = 0;
+  std::size_t group_line = 0;
+  double current_time = 0.0;
+  // Filled when the first group closes.
+  std::vector<double> lats, lons, alts;
+  std::vector<sdk::GeoPoint> horizontal;
+  bool rectilinear = false;
+
+  const auto close_first_group = [&] {
+    // Levels and locations of the first time; check the H × K structure.
+    std::set<double> alt_set, lat_set, lon_set;
+    std::vector<std::pair<double, double>> hp;
+    std::set<std::pair<double, double>> hp_set;
+    for (const Key& k : first_keys) {
+      alt_set.insert(std::get<2>(k));
+      lat_set.insert(std::get<0>(k));
+      lon_set.insert(std::get<1>(k));
+      if (hp_set.insert({std::get<0>(k), std::get<1>(k)}).second)
+        hp.push_back({std::get<0>(k), std::get<1>(k)});
+    }
+    alts.assign(alt_set.begin(), alt_set.end());
+    rectilinear = lat_set.size() * lon_set.size() == hp.size();
+    const std::size_t n_h = hp.size();
+    if (n_h * alts.size() != first_keys.size()) {
+      r.line = group_line;
+      r.fail("every location must have the same altitude levels (" + std::to_string(n_h) +
+             " locations, " + std::to_string(alts.size()) + " levels, but " +
+             std::to_string(first_keys.size()) + " points at the first time)");
+    }
+    std::map<std::pair<double, double>, std::size_t> h_of;
+    if (rectilinear) {
+      lats.assign(lat_set.begin(), lat_set.end());
+      lons.assign(lon_set.begin(), lon_set.end());
+      for (std::size_t i = 0; i < lats.size(); ++i)
+        for (std::size_t j = 0; j < lons.size(); ++j)
+          h_of[{lats[i], lons[j]}] = i * lons.size() + j;
+    } else {
+      for (std::size_t h = 0; h < hp.size(); ++h) {
+        h_of[hp[h]] = h;
+        horizontal.push_back(sdk::GeoPoint{hp[h].first, hp[h].second});
+      }
+    }
+    slots = first_keys.size();
+    slot_keys.assign(slots, Key{});
+    std::vector<sdk::WindVector> ordered(slots);
+    for (std::size_t i = 0; i < first_keys.size(); ++i) {
+      const Key& k = first_keys[i];
+      const std::size_t level = static_cast<std::size_t>(
+          std::lower_bound(alts.begin(), alts.end(), std::get<2>(k)) - alts.begin());
+      const std::size_t s = level * n_h + h_of[{std::get<0>(k), std::get<1>(k)}];
+      slot_keys[s] = k;
+      slot_of[k] = s;
+      first_slot.push_back(s);
+      ordered[s] = group[i];
+    }
+    first_set.clear();
+    for (const auto& w : ordered) {
+      u_all.push_back(static_cast<float>(w.east));
+      v_all.push_back(static_cast<float>(w.north));
+    }
+    group.assign(slots, sdk::WindVector{});
+    seen.assign(slots, 0);
+  };
+
+  const auto close_group = [&] {
+    if (times.size() == 1) {
+      close_first_group();
+      return;
+    }
+    if (group_count != slots) {
+      for (std::size_t s = 0; s < slots; ++s) {
+        if (!seen[s]) {
+          const Key& k = slot_keys[s];
+          r.fail("time " + format_time(current_time) + " (from line " + std::to_string(group_line) +
+                 ") lacks point (" + std::to_string(std::get<0>(k)) + ", " +
+                 std::to_string(std::get<1>(k)) + ", " + std::to_string(std::get<2>(k)) +
+                 " m) present at the first time");
+        }
+      }
+    }
+    for (std::size_t s = 0; s < slots; ++s) {
+      u_all.push_back(static_cast<float>(group[s].east));
+      v_all.push_back(static_cast<float>(group[s].north));
+    }
+    std::fill(seen.begin(), seen.end(), 0);
+  };
+
+  while (std::getline(in, text)) {
+    ++r.line;
+    const std::string_view line = trim(text);
+    if (line.empty()) continue;
+    if (line.front() == '#') {
+      // "# units: altitude=ft speed=mph"
+      std::string_view body = trim(line.substr(1));
+      if (lower(body.substr(0, 6)) == "units:") {
+        body = trim(body.substr(6));
+        std::size_t pos = 0;
+        while (pos < body.size()) {
+          std::size_t end = body.find_first_of(" ,;\t", pos);
+          if (end == std::string_view::npos) end = body.size();
+          const std::string_view item = body.substr(pos, end - pos);
+          pos = end + 1;
+          if (item.empty()) continue;
+          const std::size_t eq = item.find('=');
+          if (eq == std::string_view::npos)
+            r.fail("units comment: expected name=unit, found '" + std::string(item) + "'");
+          const auto c = column_of(lower(trim(item.substr(0, eq))));
+          if (!c) r.fail("units comment: unknown column '" + std::string(item.substr(0, eq)) + "'");
+          if (*c == kTime) r.fail("units comment: the time column has no unit");
+          comment_unit[*c] = std::string(trim(item.substr(eq + 1)));
+          r.unit_factor(*c, comment_unit[*c]);  // validates now, with this line's number
+        }
+      }
+      continue;
+    }
+    split(line, fields);
+    if (!have_header) {
+      have_header = true;
+      columns = fields.size();
+      for (std::size_t i = 0; i < fields.size(); ++i) {
+        std::string label(fields[i]);
+        std::string unit;
+        const std::size_t open = label.find('[');
+        if (open != std::string::npos) {
+          const std::size_t close = label.find(']', open);
+          if (close == std::string::npos) r.fail("unclosed '[' in column name '" + label + "'");
+          unit = std::string(trim(std::string_view(label).substr(open + 1, close - open - 1)));
+          label = std::string(trim(std::string_view(label).substr(0, open)));
+        }
+        const auto c = column_of(lower(label));
+        if (!c) continue;  // extra column
+        if (index[*c] >= 0) r.fail("column '" + std::string(kColNames[*c]) + "' appears twice");
+        index[*c] = static_cast<int>(i);
+        if (!unit.empty()) {
+          if (*c == kTime) r.fail("the time column takes no unit");
+          comment_unit[*c] = unit;
+        }
+      }
+      for (Col c : {kTime, kLat, kLon}) {
+        if (index[c] < 0) r.fail(std::string("missing column '") + kColNames[c] + "'");
+      }
+      const bool has_polar = index[kSpeed] >= 0 || index[kDir] >= 0;
+      const bool has_uv = index[kU] >= 0 || index[kV] >= 0;
+      if (has_polar && has_uv) r.fail("give either speed,direction or u,v columns, not both");
+      if (!has_polar && !has_uv) r.fail("missing columns: speed,direction or u,v");
+      polar = has_polar;
+      const Col needed[2] = {polar ? kSpeed : kU, polar ? kDir : kV};
+      for (Col c : needed) {
+        if (index[c] < 0) r.fail(std::string("missing column '") + kColNames[c] + "'");
+      }
+      for (int c = kLat; c < kColCount; ++c) {
+        if (index[c] < 0) continue;
+        const std::string& unit = comment_unit[c];
+        if (!unit.empty()) {
+          factor[c] = r.unit_factor(static_cast<Col>(c), unit);
+        } else {
+          factor[c] = dimension_of(static_cast<Col>(c)) == sdk::Dimension::angle
+                          ? r.unit_factor(static_cast<Col>(c), "deg")
+                          : 1.0;
+        }
+      }
+      continue;
+    }
+    if (fields.size() != columns)
+      r.fail("expected " + std::to_string(columns) + " fields, found " +
+             std::to_string(fields.size()));
+    const auto t = parse_time(fields[index[kTime]]);
+    if (!t)
+      r.fail("column 'time': '" + std::string(fields[index[kTime]]) +
+             "' is not an ISO-8601 time or unix seconds");
+    const double lat = r.number(fields[index[kLat]], kLat);
+    const double lon = r.number(fields[index[kLon]], kLon);
+    if (std::abs(lat) > 90.0)
+      r.fail("latitude " + std::string(fields[index[kLat]]) + " outside [-90, 90]");
+    const double alt = index[kAlt] >= 0 ? r.number(fields[index[kAlt]], kAlt) * factor[kAlt] : 0.0;
+    sdk::WindVector w;
+    if (polar) {
+      const double speed = r.number(fields[index[kSpeed]], kSpeed) * factor[kSpeed];
+      const double dir = r.number(fields[index[kDir]], kDir) * factor[kDir];
+      if (speed < 0.0) r.fail("column 'speed': negative speed");
+      w = sdk::wind_from(speed, dir);
+    } else {
+      w = sdk::WindVector{r.number(fields[index[kU]], kU) * factor[kU],
+                          r.number(fields[index[kV]], kV) * factor[kV]};
+    }
+    const Key key{lat, lon, alt};
+
+    if (times.empty() || *t != current_time) {
+      if (!times.empty()) {
+        if (*t < current_time)
+          r.fail("time goes backwards: " + format_time(*t) + " after " + format_time(current_time) +
+                 " (rows must be sorted by time)");
+        close_group();
+      }
+      times.push_back(*t);
+      current_time = *t;
+      group_count = 0;
+      group_line = r.line;
+      expected = 0;
+    }
+    if (times.size() == 1) {
+      if (!first_set.insert(key).second)
+        r.fail("point (" + std::to_string(lat) + ", " + std::to_string(lon) +
+               ") repeated at time " + format_time(*t));
+      first_keys.push_back(key);
+      group.push_back(w);
+      ++group_count;
+      continue;
+    }
+    std::size_t s = 0;
+    if (expected < first_keys.size() && first_keys[expected] == key) {
+      s = first_slot[expected];
+    } else {
+      const auto it = slot_of.find(key);
+      if (it == slot_of.end())
+        r.fail("point (" + std::to_string(lat) + ", " + std::to_string(lon) + ", " +
+               std::to_string(alt) + " m) is not among the points of the first time");
+      s = it->second;
+    }
+    ++expected;
+    if (seen[s])
+      r.fail("point (" + std::to_string(lat) + ", " + std::to_string(lon) + ") repeated at time " +
+             format_time(*t));
+    seen[s] = 1;
+    group[s] = w;
+    ++group_count;
+  }
+  if (!have_header) throw std::runtime_error(name + ": no header line (time,lat,lon,...)");
+  if (times.empty()) throw std::runtime_error(name + ": no data rows");
+  close_group();
+
+  WindField f = rectilinear ? WindField::rectilinear(lats, lons, alts, times)
+                            : WindField::scattered(horizontal, alts, times);
+  std::copy(u_all.begin(), u_all.end(), f.u_data());
+  std::copy(v_all.begin(), v_all.end(), f.v_data());
+  return f;
+}
+
+}  // namespace vertisim::plugins::windfield

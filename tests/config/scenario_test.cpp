@@ -279,10 +279,11 @@ TEST(ScenarioErrors, WrongType) {
 TEST(ScenarioErrors, UnknownTopLevelKey) {
   EXPECT_EQ(error_in(replace(kValid, "name: monterey-80mi", "nmae: monterey-80mi")),
             "s.yaml:1:1: nmae: unknown key 'nmae'; did you mean 'name'? (known keys: description, "
-            "fleet, horizon, name, network, outputs, plugins, seed, start)");
+            "fleet, flight_profile, horizon, name, network, operations, outputs, plugins, seed, start)");
   EXPECT_EQ(error_in(kValid + "sead: 3\n"),
             "s.yaml:35:1: sead: unknown key 'sead'; did you mean 'seed'? (known keys: "
-            "description, fleet, horizon, name, network, outputs, plugins, seed, start)");
+            "description, fleet, flight_profile, horizon, name, network, operations, outputs, "
+            "plugins, seed, start)");
 }
 
 TEST(ScenarioErrors, UnknownNestedKey) {
@@ -305,7 +306,7 @@ TEST(ScenarioErrors, UnknownNestedKey) {
             "s.yaml:31:3: outputs.folder: unknown key 'folder'; (known keys: dir, sinks)");
   EXPECT_EQ(error_in(replace(kValid, "  wind: {", "  wnd: {")),
             "s.yaml:22:3: plugins.wnd: unknown key 'wnd'; did you mean 'wind'? (known keys: "
-            "aircraft, charger, demand, dispatch, path, wind)");
+            "aircraft, charger, demand, dispatch, path, planner, wind)");
   EXPECT_EQ(error_in(replace(kValid, "{lat: 36.587, lon", "{lat: 36.587, long")),
             "s.yaml:10:31: network.vertiports.0.position.long: unknown key 'long'; did you mean "
             "'lon'? (known keys: lat, lon)");
@@ -480,7 +481,7 @@ TEST(ScenarioErrors, PluginInTheWrongSlot) {
   EXPECT_EQ(error_in(replace(kValid, "plugin: demand.poisson", "plugin: demnd.poisson")),
             "s.yaml:26:13: plugins.demand.plugin: expected a demand plugin (demand.*), found "
             "'demnd.poisson'; plugin names start with their kind (wind, aircraft, charger, "
-            "demand, dispatch, output)");
+            "demand, dispatch, output, planner)");
 }
 
 TEST(ScenarioErrors, FromUnknownOrLaterVertiport) {

@@ -476,10 +476,10 @@ TEST(Params, UnknownKeyWithoutAClosestMatch) {
   v.number("speed", 0.0);
   EXPECT_EQ(error_of([&] { v.check_no_unknown_keys(); }),
             "p.yaml:2:1: x.xyzzy: unknown key 'xyzzy'; (known keys: speed)");
-  // Nothing read at all: no list to offer.
+  // Nothing read at all: the map takes no keys.
   const Params fresh(root, "y");
   EXPECT_EQ(error_of([&] { fresh.check_no_unknown_keys(); }),
-            "p.yaml:1:1: y.speed: unknown key 'speed'");
+            "p.yaml:1:1: y.speed: unknown key 'speed'; this map takes no keys");
 }
 
 TEST(Params, UnknownKeyInANestedChild) {

@@ -22,22 +22,27 @@ sdk::WindQuery query(std::int64_t i) {
 
 void BM_LocalVirtualCall(benchmark::State& state) {
   LocalWind local;
-  const sdk::WindModel& model = local;
+  const sdk::WindModel* model = &local;
+  benchmark::DoNotOptimize(model);  // hide the dynamic type: a real virtual call, as for a plugin
   std::int64_t i = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(model.wind(query(i++)));
+  for (auto _ : state) benchmark::DoNotOptimize(model->wind(query(i++)));
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_LocalVirtualCall);
 
-void BM_LoadedPluginCall(benchmark::State& state) {
-  plugin::PluginCatalog catalog;
-  catalog.scan({{VERTISIM_SHIPPED_PLUGIN_DIR, "build tree"}});
+plugin::PluginInstance<sdk::WindModel> load_constant_wind(const plugin::PluginCatalog& catalog) {
   sdk::ParamNode node = sdk::ParamNode::make_map();
   node.set("speed", sdk::ParamNode::make_scalar("25.5 mph"));
   node.set("from", sdk::ParamNode::make_scalar("226 deg"));
   const sdk::Params params(node, "plugins.wind.params");
   const sdk::ScenarioInfo info{};
-  auto wind = catalog.create<sdk::WindModel>("wind.constant", sdk::PluginContext{params, {}, info, "plugins.wind", 1});
+  return catalog.create<sdk::WindModel>("wind.constant", sdk::PluginContext{params, {}, info, "plugins.wind", 1});
+}
+
+void BM_LoadedPluginCall(benchmark::State& state) {
+  plugin::PluginCatalog catalog;
+  catalog.scan({{VERTISIM_SHIPPED_PLUGIN_DIR, "build tree"}});
+  auto wind = load_constant_wind(catalog);
   const sdk::WindModel& model = *wind;
   std::int64_t i = 0;
   for (auto _ : state) benchmark::DoNotOptimize(model.wind(query(i++)));
@@ -48,10 +53,7 @@ BENCHMARK(BM_LoadedPluginCall);
 void BM_LoadedPluginGuardedCall(benchmark::State& state) {
   plugin::PluginCatalog catalog;
   catalog.scan({{VERTISIM_SHIPPED_PLUGIN_DIR, "build tree"}});
-  sdk::ParamNode node = sdk::ParamNode::make_map();
-  const sdk::Params params(node, "plugins.wind.params");
-  const sdk::ScenarioInfo info{};
-  auto wind = catalog.create<sdk::WindModel>("wind.constant", sdk::PluginContext{params, {}, info, "plugins.wind", 1});
+  auto wind = load_constant_wind(catalog);
   std::int64_t i = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(wind.call("wind", [&](const sdk::WindModel& m) { return m.wind(query(i)); }));

@@ -1,5 +1,7 @@
 # The paper's two-vertiport route: Monterey (A) and a vertiport B 80 miles away on the 13° course.
-# Change the distance or the wind from the command line, e.g.
+# The paper's on-demand heuristic flies it: a trip leaves when 4 passengers wait for it or the
+# first of them has waited 5 minutes; an aircraft that lacks the energy charges first; with none
+# at the origin, one is repositioned. Change the distance or the wind from the command line, e.g.
 #   vertisim run scenarios/monterey.yaml --set network.vertiports.1.from.distance="120 mi"
 #   vertisim run scenarios/monterey.yaml --set plugins.wind.params.speed="40 mph"
 name: monterey-80mi
@@ -14,19 +16,19 @@ network:
       name: Monterey
       position: {lat: 36.587, lon: -121.843}
       fato_pads: 1
-      parking_pads: 12
-      chargers: 12
+      parking_pads: 20
+      chargers: 16
     - id: B
       name: Vertiport B
       from: {vertiport: A, course: 13 deg, distance: 80 mi}
       fato_pads: 1
-      parking_pads: 12
-      chargers: 12
+      parking_pads: 20
+      chargers: 16
 
 fleet:
-  size: 24
+  size: 32          # enough for ADD 500 with 90 % charges on the tapering charger
   initial_soc: 100 %
-  placement: {A: 12, B: 12}
+  placement: {A: 16, B: 16}
 
 plugins:
   wind:
@@ -35,16 +37,24 @@ plugins:
   aircraft:
     plugin: aircraft.lift_cruise   # the paper's power model (aircraft.constant_power is the minimal one)
   charger:
-    plugin: charger.constant_rate
-    params: {power: 350 kW, efficiency: 0.9}
+    plugin: charger.cc_taper   # 350 kW x 0.9, constant to 20 % SoC, then tapering to 100 %
+    params: {power: 350 kW, efficiency: 0.9, elbow_soc: 20 %}
   demand:
-    plugin: demand.poisson
-    params: {passengers_per_day: 500}
+    plugin: demand.autoregressive   # hourly Poisson with the airport-bank profile
+    params: {passengers_per_direction_per_day: 500, alpha: 0}
   dispatch:
-    plugin: dispatch.first_available
+    plugin: dispatch.on_demand   # the paper's heuristic (dispatch.first_available is the minimal one)
+    params:
+      max_wait: 5 min       # a trip leaves when 4 passengers wait or the first has waited this long
+      charge_to: 90 %       # the taper makes the last 10 % slow (almost 2 h more to full)
+      top_up_below: 60 %    # ready idle aircraft below this top up where a charger is free
+      keep_ready: 1         # a top-up leaves at least one ready aircraft idle at the vertiport
+      reposition: true
 
 outputs:
   dir: out/monterey-80mi
   sinks:
     - plugin: output.csv
     - plugin: output.json
+    - plugin: output.sqlite
+      params: {file: study.sqlite}

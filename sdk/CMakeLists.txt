@@ -1,10 +1,13 @@
-# The SDK: headers a plugin compiles against plus a small library (units, Params, AtomicFile).
+# The SDK: headers a plugin compiles against plus a small library (units, Params, AtomicFile,
+# UTC times, vertiport lookup).
 # Standard library only. Linked into the host and into every plugin.
 add_library(vertisim_sdk STATIC
   src/atomic_file.cpp
+  src/network.cpp
   src/params.cpp
   src/plugin.cpp
-  src/units.cpp)
+  src/units.cpp
+  src/utc_time.cpp)
 add_library(vertisim::sdk ALIAS vertisim_sdk)
 target_include_directories(vertisim_sdk PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

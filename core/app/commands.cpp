@@ -56,14 +56,16 @@ int run_command(const GlobalOptions& global, const ScenarioOptions& scenario_opt
 int validate_command(const GlobalOptions& global, const ScenarioOptions& scenario_options) {
   const config::Scenario scenario = load(scenario_options);
   const plugin::PluginCatalog catalog = open_catalog(host_options(global), &scenario);
-  const ScenarioPlugins plugins = load_plugins(catalog, scenario);
+  ScenarioPlugins plugins = load_plugins(catalog, scenario);
+  const std::size_t passengers =
+      generate_passengers(scenario, plugins).size();  // demand errors too
   std::printf(
       "%s: valid scenario '%s': %zu vertiports, fleet %d, plugins %s %s %s %s %s, %zu output "
-      "sinks\n",
+      "sinks, %zu passengers\n",
       scenario_options.file.string().c_str(), scenario.name.c_str(),
       scenario.network.vertiports.size(), scenario.fleet.size, scenario.wind.name.c_str(),
       scenario.aircraft.name.c_str(), scenario.charger.name.c_str(), scenario.demand.name.c_str(),
-      scenario.dispatch.name.c_str(), scenario.outputs.size());
+      scenario.dispatch.name.c_str(), scenario.outputs.size(), passengers);
   return 0;
 }
 

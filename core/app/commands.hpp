@@ -62,3 +62,20 @@ int flight_table_command(const GlobalOptions& global, const ScenarioOptions& sce
                          const FlightTableOptions& options);
 
 }  // namespace vertisim::app
+
+namespace vertisim::app {
+
+struct PlanOptions {
+  double step_min = 5.0;  // Δt
+  int soc_levels = 32;    // K levels above the reserve
+  double max_wait_min =
+      5.0;  // flight formation: seats full or the first passenger waited this long
+  std::filesystem::path output;  // plan-inputs: the JSON file; plan: the output folder
+};
+
+int plan_inputs_command(const GlobalOptions& global, const ScenarioOptions& scenario,
+                        const PlanOptions& options);
+int plan_command(const GlobalOptions& global, const ScenarioOptions& scenario,
+                 const PlanOptions& options);
+
+}  // namespace vertisim::app

@@ -12,35 +12,27 @@
 #include <sstream>
 
 #include "app/commands.hpp"
-#include "app/flight_estimator.hpp"
 #include "app/progress.hpp"
 #include "app/scenario_run.hpp"
-#include "config/time_parse.hpp"
 #include "flight/flight_table.hpp"
+#include "network/engine_flights.hpp"
 #include "vertisim/sdk/atomic_file.hpp"
+#include "vertisim/sdk/utc_time.hpp"
 
 namespace vertisim::app {
 namespace {
 
 int vertiport_index(const config::Scenario& s, const std::string& id, int fallback) {
   if (id.empty()) return fallback;
-  std::vector<std::string> ids;
-  for (std::size_t i = 0; i < s.network.vertiports.size(); ++i) {
-    if (s.network.vertiports[i].id == id) return static_cast<int>(i);
-    ids.push_back(s.network.vertiports[i].id);
-  }
-  const auto guess = sdk::closest_match(id, ids);
-  throw sdk::ParamError(
-      {"--from/--to", 0, 0}, "", "unknown vertiport '" + id + "'",
-      guess ? "did you mean '" + *guess + "'?" : "the scenario has no such vertiport");
+  return sdk::require_vertiport(s.network, id, {"--from/--to", 0, 0}, "");
 }
 
 // Seconds since the scenario start: a plain number of seconds, or a UTC date-time.
 double parse_time(const std::string& text, const config::Scenario& s, const char* what) {
   std::string why;
   if (const auto q = sdk::parse_quantity(text, sdk::Dimension::time, "s", &why)) return q->value_si;
-  if (const auto t = config::parse_utc_time(text, &why))
-    return static_cast<double>(*t - s.start_unix_s);
+  if (const auto t = sdk::parse_utc_time(text, &why))
+    return *t - static_cast<double>(s.start_unix_s);
   throw sdk::ParamError({what, 0, 0}, "",
                         "expected seconds since the scenario start ('3600', '8 h') or a UTC time "
                         "('2019-07-01T08:00:00Z'), found '" +
@@ -94,7 +86,7 @@ int fly_command(const GlobalOptions& global, const ScenarioOptions& scenario_opt
                           "origin and destination are the same vertiport");
 
   const flight::ProfileSpec profile = read_profile(scenario.flight_profile);
-  FlightEstimator estimator(scenario.network, profile, plugins.wind, plugins.aircraft);
+  const network::EngineFlights engine(scenario.network, profile, *plugins.wind, *plugins.aircraft);
   flight::FlightConditions conditions;
   conditions.departure_time_s = parse_time(options.depart, scenario, "--depart");
   conditions.passengers = options.passengers;
@@ -102,7 +94,7 @@ int fly_command(const GlobalOptions& global, const ScenarioOptions& scenario_opt
   conditions.want_trajectory = !options.trajectory_file.empty();
   flight::FlightResult result;
   plugin::guarded_call(plugins.wind.name() + " or " + plugins.aircraft.name(), "", "a flight", [&] {
-    flight::fly(estimator.plan(from, to), conditions, *plugins.wind, *plugins.aircraft, result);
+    flight::fly(engine.plan(from, to), conditions, *plugins.wind, *plugins.aircraft, result);
   });
 
   const auto& a = scenario.network.vertiports[static_cast<std::size_t>(from)];

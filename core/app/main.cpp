@@ -97,6 +97,28 @@ int main(int argc, char** argv) {
   table->add_option("-o,--output", table_options.output,
                     "CSV file to write ('-' or nothing: standard output)");
 
+  PlanOptions plan_options;
+  auto add_plan_options = [&](CLI::App* sub) {
+    add_scenario_options(sub);
+    sub->add_option("--step", plan_options.step_min, "Minutes per time step")
+        ->capture_default_str();
+    sub->add_option("--levels", plan_options.soc_levels, "SoC levels above the reserve")
+        ->capture_default_str();
+    sub->add_option("--max-wait", plan_options.max_wait_min,
+                    "Minutes the first passenger waits before a flight forms")
+        ->capture_default_str();
+  };
+  CLI::App* plan_inputs = cli.add_subcommand(
+      "plan-inputs", "Write the optimizer's inputs (f, tau, kappa, gamma) as JSON");
+  add_plan_options(plan_inputs);
+  plan_inputs->add_option("-o,--output", plan_options.output,
+                          "JSON file ('-' or nothing: standard output)");
+  CLI::App* plan = cli.add_subcommand(
+      "plan", "Solve the fleet-size and charging MILP: fleet, flight and charge schedules");
+  add_plan_options(plan);
+  plan->add_option("-o,--output", plan_options.output,
+                   "Output folder (default: <outputs.dir>/plan)");
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -120,6 +142,8 @@ int main(int argc, char** argv) {
     if (*plugins) return plugins_command(global, plugins_scenario);
     if (*fly) return fly_command(global, scenario, fly_options);
     if (*table) return flight_table_command(global, scenario, table_options);
+    if (*plan_inputs) return plan_inputs_command(global, scenario, plan_options);
+    if (*plan) return plan_command(global, scenario, plan_options);
   } catch (const vertisim::sdk::ParamError& e) {
     return fail(2, e.what());
   } catch (const std::exception& e) {

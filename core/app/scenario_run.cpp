@@ -8,8 +8,8 @@
 #include <map>
 #include <tuple>
 
-#include "app/flight_estimator.hpp"
 #include "kernel/random_streams.hpp"
+#include "network/engine_flights.hpp"
 #include "plugin/host_log.hpp"
 
 namespace vertisim::app {
@@ -99,6 +99,22 @@ class SinkFanOut final : public network::RecordSink {
 
 }  // namespace
 
+flight::ProfileSpec read_profile(const sdk::ParamNode& node) {
+  const sdk::Params params(node, "flight_profile");
+  flight::ProfileSpec spec = flight::ProfileSpec::from_params(params);
+  params.check_no_unknown_keys();
+  return spec;
+}
+
+std::vector<sdk::PassengerRequest> generate_passengers(const config::Scenario& scenario,
+                                                       ScenarioPlugins& plugins) {
+  auto passengers = plugins.demand.call("generate", [&](sdk::DemandModel& d) {
+    return d.generate(scenario.network, scenario.horizon_s);
+  });
+  check_demand(passengers, scenario, plugins.demand.name());
+  return passengers;
+}
+
 ScenarioPlugins load_plugins(const plugin::PluginCatalog& catalog,
                              const config::Scenario& scenario) {
   ScenarioPlugins p;
@@ -108,8 +124,12 @@ ScenarioPlugins load_plugins(const plugin::PluginCatalog& catalog,
   p.charger = create<sdk::ChargerModel>(catalog, scenario, info, scenario.charger, p.loggers);
   p.demand = create<sdk::DemandModel>(catalog, scenario, info, scenario.demand, p.loggers);
   p.dispatch = create<sdk::DispatchPolicy>(catalog, scenario, info, scenario.dispatch, p.loggers);
+  if (scenario.planner) {
+    p.planner = create<sdk::FleetPlanner>(catalog, scenario, info, *scenario.planner, p.loggers);
+  }
   for (const auto& o : scenario.outputs)
     p.outputs.push_back(create<sdk::OutputSink>(catalog, scenario, info, o, p.loggers));
+  read_profile(scenario.flight_profile);  // checked with the plugins, so `validate` reports it too
   return p;
 }
 
@@ -126,12 +146,16 @@ RunReport run_scenario(const config::Scenario& scenario, ScenarioPlugins& plugin
   inputs.fleet.aircraft_per_vertiport = scenario.fleet.placement;
   inputs.fleet.initial_soc = scenario.fleet.initial_soc;
   inputs.horizon_s = scenario.horizon_s;
-  inputs.operations = {scenario.operations.boarding_s, scenario.operations.deboarding_s,
-                       scenario.operations.drain_s};
-  inputs.passengers = plugins.demand.call("generate", [&](sdk::DemandModel& d) {
-    return d.generate(scenario.network, scenario.horizon_s);
-  });
-  check_demand(inputs.passengers, scenario, plugins.demand.name());
+  inputs.operations.boarding_s = scenario.operations.boarding_s;
+  inputs.operations.deboarding_s = scenario.operations.deboarding_s;
+  inputs.operations.drain_s = scenario.operations.drain_s;
+  inputs.operations.arrivals_first = scenario.operations.arrivals_first;
+  inputs.layout.taxi_out_s = scenario.operations.taxi_out_s;
+  inputs.layout.taxi_in_s = scenario.operations.taxi_in_s;
+  inputs.layout.fato_separation_s = scenario.operations.fato_separation_s;
+  inputs.airspace.enabled = scenario.airspace.separation;
+  inputs.airspace.capacity = scenario.airspace.waypoint_capacity;
+  inputs.passengers = generate_passengers(scenario, plugins);
   report.passengers = inputs.passengers.size();
 
   if (outputs) {
@@ -149,10 +173,12 @@ RunReport run_scenario(const config::Scenario& scenario, ScenarioPlugins& plugin
 
   SinkFanOut fan_out(plugins.outputs);
   try {
-    FlightEstimator flights(scenario.network, read_profile(scenario.flight_profile), plugins.wind,
-                            plugins.aircraft);
+    const flight::ProfileSpec profile = read_profile(scenario.flight_profile);
+    network::EngineFlights flights(scenario.network, profile, *plugins.wind, *plugins.aircraft,
+                                   plugins.wind.name() + " or " + plugins.aircraft.name());
+    inputs.airspace.waypoint_spacing_m = profile.waypoint_spacing_m;
     network::DaySimulation day(std::move(inputs), *plugins.dispatch, plugins.dispatch.name(),
-                               *plugins.charger, plugins.charger.name(), std::ref(flights),
+                               *plugins.charger, plugins.charger.name(), flights.calculator(),
                                outputs ? &fan_out : nullptr);
     const auto t0 = std::chrono::steady_clock::now();
     network::DayResult result = day.run();

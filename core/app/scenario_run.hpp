@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "config/scenario.hpp"
+#include "flight/flight_profile.hpp"
 #include "network/day_simulation.hpp"
 #include "plugin/catalog.hpp"
 #include "vertisim/sdk/sdk.hpp"
@@ -52,6 +53,13 @@ struct ScenarioPlugins {
 // plugin::PluginError on the first problem.
 ScenarioPlugins load_plugins(const plugin::PluginCatalog& catalog,
                              const config::Scenario& scenario);
+
+// The flight profile of a scenario's `flight_profile:` subtree (unknown keys rejected).
+flight::ProfileSpec read_profile(const sdk::ParamNode& node);
+
+// The day's passengers from the demand plugin, checked (valid vertiports, sorted, in the horizon).
+std::vector<sdk::PassengerRequest> generate_passengers(const config::Scenario& scenario,
+                                                       ScenarioPlugins& plugins);
 
 struct RunOptions {
   std::optional<std::filesystem::path> output_dir;  // overrides outputs.dir

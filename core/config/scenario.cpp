@@ -4,14 +4,15 @@
 #include <array>
 #include <cctype>
 #include <climits>
+#include <cmath>
 #include <limits>
 #include <optional>
 #include <utility>
 
 #include "config/overrides.hpp"
-#include "config/time_parse.hpp"
 #include "config/yaml_tree.hpp"
 #include "geo/great_circle.hpp"
+#include "vertisim/sdk/utc_time.hpp"
 
 namespace vertisim::config {
 namespace {
@@ -268,18 +269,12 @@ void read_fleet(const Params& fleet, const NetworkInfo& network, FleetSpec& out)
     }
     return;
   }
-  std::vector<std::string> ids;
-  for (const auto& v : network.vertiports) ids.push_back(v.id);
   std::int64_t sum = 0;
   for (const auto& e : placement->node().entries) {
-    const auto it = std::find(ids.begin(), ids.end(), e.key);
-    if (it == ids.end()) {
-      throw ParamError(e.key_mark.line > 0 ? e.key_mark : e.value.mark, placement->path_of(e.key),
-                       "unknown vertiport " + in_quotes(e.key),
-                       suggestion(e.key, ids, "vertiports"));
-    }
+    const int index = sdk::require_vertiport(
+        network, e.key, e.key_mark.line > 0 ? e.key_mark : e.value.mark, placement->path_of(e.key));
     const auto count = placement->integer(e.key, 0, kCount);
-    out.placement[static_cast<std::size_t>(it - ids.begin())] = static_cast<int>(count);
+    out.placement[static_cast<std::size_t>(index)] = static_cast<int>(count);
     sum += count;
   }
   if (sum != out.size) {
@@ -329,10 +324,24 @@ void read_plugins(const Params& plugins, const fs::path& base_dir, const std::st
 void read_operations(const Params& root, Scenario& s) {
   const auto ops = root.optional_child("operations");
   if (!ops) return;
-  accept_keys(*ops, {"boarding", "deboarding", "drain"});
+  accept_keys(*ops, {"boarding", "deboarding", "drain", "taxi_out", "taxi_in", "fato_separation",
+                     "arrivals_first"});
   s.operations.boarding_s = ops->quantity("boarding", "120 s", {0.0, kInf});
   s.operations.deboarding_s = ops->quantity("deboarding", "120 s", {0.0, kInf});
   s.operations.drain_s = ops->quantity("drain", "3600 s", {0.0, kInf});
+  s.operations.taxi_out_s = ops->quantity("taxi_out", "30 s", {0.0, kInf});
+  s.operations.taxi_in_s = ops->quantity("taxi_in", "30 s", {0.0, kInf});
+  s.operations.fato_separation_s = ops->quantity("fato_separation", "30 s", {0.0, kInf});
+  s.operations.arrivals_first = ops->boolean("arrivals_first", true);
+}
+
+void read_airspace(const Params& root, Scenario& s) {
+  const auto airspace = root.optional_child("airspace");
+  if (!airspace) return;
+  accept_keys(*airspace, {"separation", "waypoint_capacity"});
+  s.airspace.separation = airspace->boolean("separation", true);
+  s.airspace.waypoint_capacity =
+      static_cast<int>(airspace->integer("waypoint_capacity", 1, {1.0, 1e6}));
 }
 
 void read_outputs(const Params& root, Scenario& s) {
@@ -368,7 +377,7 @@ Scenario parse(ParamNode document, const std::string& file_label, const fs::path
   }
   const Params root(doc, "");
   accept_keys(root, {"name", "description", "seed", "start", "horizon", "network", "fleet",
-                     "operations", "flight_profile", "plugins", "outputs"});
+                     "operations", "airspace", "flight_profile", "plugins", "outputs"});
 
   s.name = root.require_string("name");
   if (!is_word(s.name, "_.-") || s.name == "." || s.name == "..") {
@@ -380,9 +389,12 @@ Scenario parse(ParamNode document, const std::string& file_label, const fs::path
   {
     const std::string start = root.string("start", kDefaultStart);
     std::string why;
-    const auto t = parse_utc_time(start, &why);
+    const auto t = sdk::parse_utc_time(start, &why);
     if (!t) root.fail("start", why);
-    s.start_unix_s = *t;
+    // Simulation time 0 is a whole unix second.
+    if (*t != std::floor(*t))
+      root.fail("start", "fractional seconds are not supported in " + in_quotes(start));
+    s.start_unix_s = static_cast<std::int64_t>(*t);
   }
   s.horizon_s = root.quantity("horizon", kDefaultHorizon, {1e-3, kInf});
 
@@ -390,6 +402,7 @@ Scenario parse(ParamNode document, const std::string& file_label, const fs::path
   read_fleet(root.child("fleet"), s.network, s.fleet);
   read_plugins(root.child("plugins"), base_dir, file_label, s);
   read_operations(root, s);
+  read_airspace(root, s);
   read_outputs(root, s);
   // The flight engine reads (and checks) this subtree itself, like a plugin's params.
   if (const ParamNode* profile = doc.find("flight_profile");

@@ -8,7 +8,7 @@
 //   description: "..."           optional text
 //   seed: 42                     optional integer 0..2^63-1, default 1 (master random seed)
 //   start: 2019-07-01T00:00:00Z  optional UTC date or date-time of simulation time 0,
-//                                default 2019-01-01 (see time_parse.hpp for the forms)
+//                                default 2019-01-01 (forms: vertisim/sdk/utc_time.hpp)
 //   horizon: 24 h                optional time > 0, plain number = hours, default 24 h
 //   network:                     required
 //     vertiports:                required list of >= 2 maps
@@ -34,6 +34,12 @@
 //     boarding: 2 min            time > 0 per trip with passengers, plain number = seconds
 //     deboarding: 2 min
 //     drain: 1 h                 after the horizon no passenger arrives; flights still land
+//     taxi_out: 30 s             parking pad -> FATO        taxi_in: 30 s   FATO -> parking pad
+//     fato_separation: 30 s      the FATO stays blocked this long after each take-off or landing
+//     arrivals_first: true       aircraft holding at the fix use the FATO before departures
+//   airspace:                    optional
+//     separation: true           one-way routes with capacity-limited waypoint segments
+//     waypoint_capacity: 1       aircraft per segment (waypoints: flight_profile.waypoint_spacing)
 //   flight_profile: {...}        optional: the seven-phase profile (docs/flight-model.md); read
 //                                by the flight engine, which rejects unknown keys
 //   plugins:                     required
@@ -85,6 +91,15 @@ struct OperationsSpec {
   double boarding_s = 120.0;
   double deboarding_s = 120.0;
   double drain_s = 3600.0;
+  double taxi_out_s = 30.0;
+  double taxi_in_s = 30.0;
+  double fato_separation_s = 30.0;
+  bool arrivals_first = true;
+};
+
+struct AirspaceOptions {
+  bool separation = true;
+  int waypoint_capacity = 1;
 };
 
 struct Scenario {
@@ -98,6 +113,7 @@ struct Scenario {
   PluginChoice wind, aircraft, charger, demand, dispatch;
   std::optional<PluginChoice> planner;
   OperationsSpec operations;
+  AirspaceOptions airspace;
   sdk::ParamNode flight_profile;  // the `flight_profile:` subtree (an empty map if absent)
   std::vector<PluginChoice> outputs;
   std::filesystem::path output_dir;   // as written (relative to the working directory)

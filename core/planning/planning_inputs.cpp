@@ -38,8 +38,8 @@ sdk::PlanningInputs build_planning_inputs(const PlanningGrid& grid, const sdk::N
       for (int t = 0; t < in.steps; ++t) {
         const double boarding_start = t * grid.step_s;
         const sdk::FlightEstimate e =
-            flights(i, j, aircraft.seats, boarding_start + grid.boarding_s);
-        const double busy = grid.boarding_s + e.duration_s + grid.deboarding_s;
+            flights(i, j, aircraft.seats, boarding_start + grid.before_flight_s);
+        const double busy = grid.before_flight_s + e.duration_s + grid.after_flight_s;
         // A tiny tolerance keeps an exact multiple of the step from rounding up by noise.
         in.flight_steps[in.index(i, j, t)] =
             std::max(1, static_cast<int>(std::ceil(busy / grid.step_s - 1e-9)));

@@ -6,7 +6,8 @@
 //           passengers: a flight forms when the seats are full or the first passenger has
 //           waited the maximum)
 //   τ_ij^t  steps from the start of boarding at i in step t until the aircraft is available at
-//           j: ceil((boarding + flight + deboarding) / Δt), the flight flown by the flight engine
+//           j: ceil((before + flight + after) / Δt), with the ground time before the flight
+//           (boarding, taxi out) and after it (taxi in, deboarding), the flight flown by the engine
 //           with full seats at the time it departs (rounded up: conservative)
 //   κ_ij^t  SoC levels that flight uses: ceil(soc_used / level_soc)
 //   γ_k     seconds to charge from level k−1 to level k with the scenario's charger model
@@ -27,11 +28,11 @@
 namespace vertisim::planning {
 
 struct PlanningGrid {
-  double step_s = 300.0;  // Δt
-  int steps = 288;        // steps in the periodic day
-  int soc_levels = 32;    // K levels above the reserve (32 × 2.5 % from 20 % to 100 %)
-  double boarding_s = 120.0;
-  double deboarding_s = 120.0;
+  double step_s = 300.0;           // Δt
+  int steps = 288;                 // steps in the periodic day
+  int soc_levels = 32;             // K levels above the reserve (32 × 2.5 % from 20 % to 100 %)
+  double before_flight_s = 120.0;  // on the ground from the start of boarding to lift-off
+  double after_flight_s = 120.0;   // from touchdown until the aircraft is free again
 };
 
 using FlightFn = std::function<sdk::FlightEstimate(int origin, int destination, int passengers,

@@ -278,12 +278,13 @@ TEST(ScenarioErrors, WrongType) {
 
 TEST(ScenarioErrors, UnknownTopLevelKey) {
   EXPECT_EQ(error_in(replace(kValid, "name: monterey-80mi", "nmae: monterey-80mi")),
-            "s.yaml:1:1: nmae: unknown key 'nmae'; did you mean 'name'? (known keys: description, "
-            "fleet, flight_profile, horizon, name, network, operations, outputs, plugins, seed, start)");
-  EXPECT_EQ(error_in(kValid + "sead: 3\n"),
-            "s.yaml:35:1: sead: unknown key 'sead'; did you mean 'seed'? (known keys: "
+            "s.yaml:1:1: nmae: unknown key 'nmae'; did you mean 'name'? (known keys: airspace, "
             "description, fleet, flight_profile, horizon, name, network, operations, outputs, "
             "plugins, seed, start)");
+  EXPECT_EQ(error_in(kValid + "sead: 3\n"),
+            "s.yaml:35:1: sead: unknown key 'sead'; did you mean 'seed'? (known keys: "
+            "airspace, description, fleet, flight_profile, horizon, name, network, operations, "
+            "outputs, plugins, seed, start)");
 }
 
 TEST(ScenarioErrors, UnknownNestedKey) {
@@ -509,6 +510,18 @@ TEST(ScenarioErrors, BadStartDate) {
   EXPECT_EQ(error_in(replace(kValid, "start: 2019-07-01T06:30:00Z", "start: July 1st")),
             "s.yaml:4:8: start: expected a UTC date or date-time such as 2019-07-01 or "
             "2019-07-01T06:30:00Z, found 'July 1st'");
+}
+
+TEST(ScenarioErrors, StartIsAWholeSecond) {
+  EXPECT_EQ(
+      error_in(replace(kValid, "start: 2019-07-01T06:30:00Z", "start: 2019-07-01T06:30:00.5Z")),
+      "s.yaml:4:8: start: fractional seconds are not supported in '2019-07-01T06:30:00.5Z'");
+  const Scenario zero_fraction =
+      parse(replace(kValid, "start: 2019-07-01T06:30:00Z", "start: 2019-07-01T06:30:00.000Z"));
+  EXPECT_EQ(zero_fraction.start_unix_s, 1561962600);
+  const Scenario offset =
+      parse(replace(kValid, "start: 2019-07-01T06:30:00Z", "start: 2019-07-01T08:30+02:00"));
+  EXPECT_EQ(offset.start_unix_s, 1561962600);
 }
 
 // ---------------------------------------------------------------- files and overrides

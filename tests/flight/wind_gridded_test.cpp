@@ -54,7 +54,6 @@ TEST(WindTime, Iso8601AndUnixSeconds) {
   EXPECT_FALSE(parse_time("2019-13-01T00:00:00Z"));
   EXPECT_FALSE(parse_time("yesterday"));
   EXPECT_FALSE(parse_time("2019-01-01T00:00:00Q"));
-  EXPECT_EQ(windfield::format_time(1546300800.0 + 3661), "2019-01-01T01:01:01Z");
 }
 
 TEST(WindGridded, AtGridPointsAndHours) {

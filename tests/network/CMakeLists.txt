@@ -1,3 +1,9 @@
-add_executable(network_test day_simulation_test.cpp)
-target_link_libraries(network_test PRIVATE vertisim_network GTest::gtest_main)
-gtest_discover_tests(network_test)
+# The network day simulation: vertiports, airspace, aircraft and passengers, dispatch.on_demand,
+# flight-demand aggregation, metrics and the audit. Test names start with "network.".
+add_executable(network_test
+  day_simulation_test.cpp
+  flight_demand_test.cpp
+  on_demand_day_test.cpp)
+target_link_libraries(network_test PRIVATE vertisim_network vertisim_dispatch_on_demand_impl
+  vertisim_aircraft_lift_cruise_impl vertisim_wind_basic_impl GTest::gtest_main)
+gtest_discover_tests(network_test TEST_PREFIX "network.")

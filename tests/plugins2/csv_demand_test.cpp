@@ -204,30 +204,5 @@ TEST_F(CsvDemandTest, ErrorMarkNamesFileRowAndColumn) {
   }
 }
 
-TEST(CsvDemandDates, CivilDaysAndUtcParsing) {
-  EXPECT_EQ(CsvDemand::days_from_civil(1970, 1, 1), 0);
-  EXPECT_EQ(CsvDemand::days_from_civil(1969, 12, 31), -1);
-  EXPECT_EQ(CsvDemand::days_from_civil(2000, 3, 1), 11017);
-  EXPECT_EQ(CsvDemand::days_from_civil(2019, 7, 1), 18078);
-  EXPECT_EQ(CsvDemand::days_from_civil(2024, 2, 29), 19782);
-  EXPECT_EQ(CsvDemand::days_from_civil(1600, 1, 1), -135140);
-  EXPECT_EQ(CsvDemand::days_from_civil(2100, 3, 1), 47541);
-  EXPECT_EQ(CsvDemand::parse_utc("2019-07-01T06:30:00Z", nullptr), 1561962600.0);
-  EXPECT_EQ(CsvDemand::parse_utc("2019-07-01t06:30z", nullptr), 1561962600.0);
-  EXPECT_EQ(CsvDemand::parse_utc("2019-07-01T01:30:00-05:00", nullptr), 1561962600.0);
-  EXPECT_EQ(CsvDemand::parse_utc("2019-07-01T08:30:00+0200", nullptr), 1561962600.0);
-  EXPECT_EQ(CsvDemand::parse_utc("2019-07-01", nullptr), 1561939200.0);
-  EXPECT_EQ(CsvDemand::parse_utc("2024-02-29T23:59:59.5Z", nullptr),
-            CsvDemand::days_from_civil(2024, 3, 1) * 86400.0 - 0.5);
-  std::string why;
-  EXPECT_FALSE(CsvDemand::parse_utc("2023-02-29", &why));
-  EXPECT_EQ(why, "day 29 does not exist in 2023-02");
-  EXPECT_FALSE(CsvDemand::parse_utc("2019-13-01", &why));
-  EXPECT_EQ(why, "month 13 is not 1..12");
-  EXPECT_FALSE(CsvDemand::parse_utc("2019-07-01T06:60", &why));
-  EXPECT_FALSE(CsvDemand::parse_utc("2019-07-01T06:30:00.Z", &why));
-  EXPECT_FALSE(CsvDemand::parse_utc("2019-07-01T06", &why));
-}
-
 }  // namespace
 }  // namespace vertisim::plugins

@@ -7,8 +7,11 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <map>
+#include <string_view>
 #include <utility>
+
+#include "vertisim/sdk/network.hpp"
+#include "vertisim/sdk/utc_time.hpp"
 
 namespace vertisim::plugins {
 namespace {
@@ -77,28 +80,6 @@ std::string format_seconds(double s) {
   return (ec == std::errc() ? std::string(buffer, end) : std::to_string(s)) + " s";
 }
 
-// Reads exactly `digits` decimal digits at text[pos].
-bool read_digits(std::string_view text, std::size_t& pos, int digits, int& value) {
-  if (pos + static_cast<std::size_t>(digits) > text.size()) return false;
-  value = 0;
-  for (int i = 0; i < digits; ++i) {
-    const char c = text[pos + static_cast<std::size_t>(i)];
-    if (c < '0' || c > '9') return false;
-    value = value * 10 + (c - '0');
-  }
-  pos += static_cast<std::size_t>(digits);
-  return true;
-}
-
-bool is_leap(std::int64_t year) {
-  return (year % 4 == 0 && year % 100 != 0) || year % 400 == 0;
-}
-
-unsigned days_in_month(std::int64_t year, unsigned month) {
-  static constexpr unsigned kDays[] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
-  return month == 2 && is_leap(year) ? 29 : kDays[month - 1];
-}
-
 // "1234-12-31" at the start of `text`.
 bool looks_like_date(std::string_view text) {
   if (text.size() < 10 || text[4] != '-' || text[7] != '-') return false;
@@ -108,81 +89,6 @@ bool looks_like_date(std::string_view text) {
 }
 
 }  // namespace
-
-std::int64_t CsvDemand::days_from_civil(std::int64_t year, unsigned month, unsigned day) {
-  // Count from 0000-03-01 so that the leap day ends each 4/100/400-year cycle.
-  const std::int64_t y = month <= 2 ? year - 1 : year;
-  const std::int64_t era = (y >= 0 ? y : y - 399) / 400;
-  const std::int64_t year_of_era = y - era * 400;                           // [0, 399]
-  const std::int64_t month_from_march = month > 2 ? month - 3 : month + 9;  // [0, 11]
-  const std::int64_t day_of_year = (153 * month_from_march + 2) / 5 + day - 1;
-  const std::int64_t day_of_era =
-      year_of_era * 365 + year_of_era / 4 - year_of_era / 100 + day_of_year;
-  return era * 146097 + day_of_era - 719468;  // 719468: days from 0000-03-01 to 1970-01-01
-}
-
-std::optional<double> CsvDemand::parse_utc(std::string_view text, std::string* why) {
-  auto bad = [why](std::string problem) -> std::optional<double> {
-    if (why) *why = std::move(problem);
-    return std::nullopt;
-  };
-  std::size_t pos = 0;
-  int year = 0, month = 0, day = 0;
-  if (!read_digits(text, pos, 4, year) || pos >= text.size() || text[pos++] != '-' ||
-      !read_digits(text, pos, 2, month) || pos >= text.size() || text[pos++] != '-' ||
-      !read_digits(text, pos, 2, day))
-    return bad("expected a date YYYY-MM-DD");
-  if (month < 1 || month > 12) return bad("month " + std::to_string(month) + " is not 1..12");
-  if (day < 1 || static_cast<unsigned>(day) > days_in_month(year, static_cast<unsigned>(month)))
-    return bad("day " + std::to_string(day) + " does not exist in " + std::to_string(year) + "-" +
-               (month < 10 ? "0" : "") + std::to_string(month));
-  double seconds_of_day = 0.0;
-  if (pos < text.size()) {
-    if (text[pos] != 'T' && text[pos] != 't' && text[pos] != ' ')
-      return bad("expected 'T' between date and time");
-    ++pos;
-    int hour = 0, minute = 0, second = 0;
-    if (!read_digits(text, pos, 2, hour) || pos >= text.size() || text[pos++] != ':' ||
-        !read_digits(text, pos, 2, minute))
-      return bad("expected a time hh:mm or hh:mm:ss");
-    double fraction = 0.0;
-    if (pos < text.size() && text[pos] == ':') {
-      ++pos;
-      if (!read_digits(text, pos, 2, second)) return bad("expected seconds ss after hh:mm:");
-      if (pos < text.size() && text[pos] == '.') {
-        const std::size_t start = pos;
-        ++pos;
-        while (pos < text.size() && text[pos] >= '0' && text[pos] <= '9') ++pos;
-        if (pos == start + 1) return bad("expected digits after the decimal point");
-        std::from_chars(text.data() + start, text.data() + pos, fraction);
-      }
-    }
-    if (hour > 23) return bad("hour " + std::to_string(hour) + " is not 0..23");
-    if (minute > 59) return bad("minute " + std::to_string(minute) + " is not 0..59");
-    if (second > 59) return bad("second " + std::to_string(second) + " is not 0..59");
-    seconds_of_day = hour * 3600.0 + minute * 60.0 + second + fraction;
-    if (pos < text.size()) {
-      const char zone = text[pos++];
-      if (zone == 'Z' || zone == 'z') {
-        // UTC
-      } else if (zone == '+' || zone == '-') {
-        int offset_h = 0, offset_m = 0;
-        if (!read_digits(text, pos, 2, offset_h)) return bad("expected a UTC offset +hh:mm");
-        if (pos < text.size() && text[pos] == ':') ++pos;
-        if (!read_digits(text, pos, 2, offset_m)) return bad("expected a UTC offset +hh:mm");
-        if (offset_h > 23 || offset_m > 59) return bad("UTC offset out of range");
-        const double offset = offset_h * 3600.0 + offset_m * 60.0;
-        seconds_of_day -= zone == '+' ? offset : -offset;  // local = UTC + offset
-      } else {
-        return bad("expected 'Z' or a UTC offset after the time");
-      }
-    }
-  }
-  if (pos != text.size()) return bad("unexpected text after the date-time");
-  const std::int64_t days =
-      days_from_civil(year, static_cast<unsigned>(month), static_cast<unsigned>(day));
-  return static_cast<double>(days) * 86400.0 + seconds_of_day;
-}
 
 void CsvDemand::fail(int line, int column, std::string problem, std::string hint) const {
   throw sdk::ParamError(sdk::SourceMark{file_, line, column}, "", std::move(problem),
@@ -271,7 +177,7 @@ void CsvDemand::configure(const sdk::PluginContext& context) {
     if (t.empty()) fail(line_number, time_field.column, "the time is missing");
     if (looks_like_date(t)) {
       std::string why;
-      const auto utc = parse_utc(t, &why);
+      const auto utc = sdk::parse_utc_time(t, &why, sdk::UtcReason::without_text);
       if (!utc) fail(line_number, time_field.column, "cannot read the date-time '" + t + "'", why);
       row.time_s = *utc - start;
     } else {
@@ -316,21 +222,8 @@ void CsvDemand::configure(const sdk::PluginContext& context) {
 
 std::vector<sdk::PassengerRequest> CsvDemand::generate(const sdk::NetworkInfo& network,
                                                        double horizon_s) {
-  std::map<std::string, int, std::less<>> index;
-  std::vector<std::string> ids;
-  for (std::size_t i = 0; i < network.vertiports.size(); ++i) {
-    index.emplace(network.vertiports[i].id, static_cast<int>(i));
-    ids.push_back(network.vertiports[i].id);
-  }
   auto resolve = [&](const std::string& id, int line, int column) {
-    const auto it = index.find(id);
-    if (it != index.end()) return it->second;
-    const auto guess = sdk::closest_match(id, ids);
-    std::string known;
-    for (const auto& k : ids) known += (known.empty() ? "" : ", ") + k;
-    fail(line, column, "unknown vertiport '" + id + "'",
-         (guess ? "did you mean '" + *guess + "'? " : std::string()) + "(vertiports: " + known +
-             ")");
+    return sdk::require_vertiport(network, id, sdk::SourceMark{file_, line, column}, "");
   };
 
   std::vector<sdk::PassengerRequest> out;

@@ -15,6 +15,7 @@
 //                UTC date-time: 2019-07-01T06:30:00Z, 2019-07-01 06:30, 2019-07-01T06:30:00.25Z,
 //                2019-07-01T08:30:00+02:00 (converted to UTC), or a date (midnight); the time
 //                is then taken relative to the scenario's start (ScenarioInfo::start_unix_s).
+//                The forms are those of sdk::parse_utc_time (vertisim/sdk/utc_time.hpp).
 //   origin, destination   vertiport ids of the scenario's network, different from each other.
 // Rows must be sorted by time (equal times are fine) and lie in [0, horizon).
 //
@@ -30,10 +31,7 @@
 //                        scenario file (ScenarioInfo::source_file), or the working directory
 //                        for a scenario built in code
 
-#include <cstdint>
-#include <optional>
 #include <string>
-#include <string_view>
 #include <vector>
 
 #include "vertisim/sdk/demand_model.hpp"
@@ -49,12 +47,6 @@ class CsvDemand final : public sdk::DemandModel {
 
   // The file as resolved in configure().
   const std::string& file() const { return file_; }
-
-  // Days from 1970-01-01 to the proleptic Gregorian date year-month-day.
-  static std::int64_t days_from_civil(std::int64_t year, unsigned month, unsigned day);
-  // UTC seconds since 1970-01-01 of an ISO-8601 date or date-time as described above; on
-  // failure std::nullopt and `why` says what is wrong.
-  static std::optional<double> parse_utc(std::string_view text, std::string* why);
 
  private:
   struct Row {

@@ -72,17 +72,7 @@ void PoissonDemand::configure(const sdk::PluginContext& context) {
 }
 
 int PoissonDemand::resolve(const sdk::NetworkInfo& network, const IdRef& ref) const {
-  std::vector<std::string> ids;
-  for (std::size_t i = 0; i < network.vertiports.size(); ++i) {
-    if (network.vertiports[i].id == ref.id) return static_cast<int>(i);
-    ids.push_back(network.vertiports[i].id);
-  }
-  const auto guess = sdk::closest_match(ref.id, ids);
-  std::string known;
-  for (const auto& id : ids) known += (known.empty() ? "" : ", ") + id;
-  throw sdk::ParamError(
-      ref.mark, ref.path, "unknown vertiport '" + ref.id + "'",
-      (guess ? "did you mean '" + *guess + "'? " : std::string()) + "(vertiports: " + known + ")");
+  return sdk::require_vertiport(network, ref.id, ref.mark, ref.path);
 }
 
 std::vector<sdk::PassengerRequest> PoissonDemand::generate(const sdk::NetworkInfo& network,

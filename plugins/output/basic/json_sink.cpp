@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "text_format.hpp"
+#include "vertisim/sdk/utc_time.hpp"
 
 namespace vertisim::plugins {
 
@@ -35,7 +36,7 @@ void JsonSink::finish(const sdk::RunSummary& summary) {
   out += ",\n  \"start_unix_s\": ";
   text::append_number(out, scenario_.start_unix_s);
   out += ",\n  \"start_utc\": ";
-  text::append_json_string(out, text::utc_iso8601(scenario_.start_unix_s));
+  text::append_json_string(out, sdk::format_utc_time(static_cast<double>(scenario_.start_unix_s)));
   out += ",\n  \"horizon_s\": ";
   text::append_json_number(out, scenario_.horizon_s);
   out += ",\n  \"metrics\": [";

@@ -1,7 +1,6 @@
 #include "text_format.hpp"
 
 #include <charconv>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -86,21 +85,6 @@ void append_json_string(std::string& out, std::string_view value) {
     }
   }
   out += '"';
-}
-
-std::string utc_iso8601(std::int64_t unix_s) {
-  using namespace std::chrono;
-  const sys_seconds time{seconds{unix_s}};
-  const sys_days day = floor<days>(time);
-  const year_month_day date{day};
-  const hh_mm_ss clock{time - day};
-  char buffer[48];
-  std::snprintf(buffer, sizeof buffer, "%04d-%02u-%02uT%02d:%02d:%02dZ",
-                static_cast<int>(date.year()), static_cast<unsigned>(date.month()),
-                static_cast<unsigned>(date.day()), static_cast<int>(clock.hours().count()),
-                static_cast<int>(clock.minutes().count()),
-                static_cast<int>(clock.seconds().count()));
-  return buffer;
 }
 
 void check_file_name(std::string_view name, std::string_view what) {

@@ -22,9 +22,6 @@ void append_csv_field(std::string& out, std::string_view field);
 // UTF-8 included, are copied as they are.
 void append_json_string(std::string& out, std::string_view value);
 
-// "2024-05-01T06:00:00Z" for UTC seconds since 1970-01-01.
-std::string utc_iso8601(std::int64_t unix_s);
-
 // Throws std::runtime_error unless `name` is usable as a file name in a folder: not empty, not
 // "." or "..", no '/' and no NUL. `what` names the value in the message.
 void check_file_name(std::string_view name, std::string_view what);

@@ -3,16 +3,16 @@
 #include <sqlite3.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <filesystem>
 #include <set>
 #include <stdexcept>
 #include <system_error>
 #include <type_traits>
 #include <utility>
+
+#include "vertisim/sdk/utc_time.hpp"
 
 namespace vertisim::plugins {
 namespace {
@@ -42,21 +42,6 @@ const char* declared_type(const sdk::Value& value) {
     case 1: return "REAL";
     default: return "TEXT";
   }
-}
-
-std::string utc_iso8601(std::int64_t unix_s) {
-  using namespace std::chrono;
-  const sys_seconds time{seconds{unix_s}};
-  const sys_days day = floor<days>(time);
-  const year_month_day date{day};
-  const hh_mm_ss clock{time - day};
-  char buffer[48];
-  std::snprintf(buffer, sizeof buffer, "%04d-%02u-%02uT%02d:%02d:%02dZ",
-                static_cast<int>(date.year()), static_cast<unsigned>(date.month()),
-                static_cast<unsigned>(date.day()), static_cast<int>(clock.hours().count()),
-                static_cast<int>(clock.minutes().count()),
-                static_cast<int>(clock.seconds().count()));
-  return buffer;
 }
 
 // A prepared statement, finalized when it goes out of scope.
@@ -300,7 +285,7 @@ void SqliteSink::finish(const sdk::RunSummary& summary) {
       // Scenario seeds are at most 2^63 - 1; a larger one keeps its bits (seed - 2^64).
       sqlite3_bind_int64(s, 4, static_cast<sqlite3_int64>(scenario_.seed));
       sqlite3_bind_int64(s, 5, scenario_.start_unix_s);
-      bind_text(s, 6, utc_iso8601(scenario_.start_unix_s));
+      bind_text(s, 6, sdk::format_utc_time(static_cast<double>(scenario_.start_unix_s)));
       bind(s, 7, sdk::Value{scenario_.horizon_s});
       bind_text(s, 8, scenario_text_);
       if (sqlite3_step(s) != SQLITE_DONE) fail("cannot write the runs row");

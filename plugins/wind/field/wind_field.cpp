@@ -5,7 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "wind_time.hpp"
+#include "vertisim/sdk/utc_time.hpp"
 
 namespace vertisim::plugins::windfield {
 namespace {
@@ -199,8 +199,9 @@ void WindField::time_stencil(double t, Axis2& s) const {
   if (t < first || t > last) {
     switch (outside_) {
       case TimeOutside::error:
-        throw std::out_of_range("wind data: time " + format_time(t) + " lies outside the data (" +
-                                format_time(first) + " .. " + format_time(last) + ")");
+        throw std::out_of_range("wind data: time " + sdk::format_utc_time(t) +
+                                " lies outside the data (" + sdk::format_utc_time(first) + " .. " +
+                                sdk::format_utc_time(last) + ")");
       case TimeOutside::wrap: {
         const double period = (last - first) + (uniform_time_ ? time_step_ : 0.0);
         if (period > 0.0) {

@@ -11,6 +11,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "vertisim/sdk/utc_time.hpp"
 #include "wind_time.hpp"
 
 namespace vertisim::plugins {
@@ -115,12 +116,13 @@ windfield::WindField read_grib2_wind(const Grib2Options& opt) {
 
       const long date = m.get_long("validityDate");
       const long hhmm = m.get_long("validityTime");
-      const double t = static_cast<double>(
-          windfield::days_from_civil(date / 10000, (date / 100) % 100, date % 100) * 86400LL +
-          (hhmm / 100) * 3600LL + (hhmm % 100) * 60LL);
+      const long long day = sdk::days_from_civil(date / 10000, static_cast<int>(date / 100 % 100),
+                                                 static_cast<int>(date % 100));
+      const double t =
+          static_cast<double>(day * 86400LL + (hhmm / 100) * 3600LL + (hhmm % 100) * 60LL);
       if (!have.insert({t, static_cast<int>(number)}).second) {
         m.fail(std::string("a second ") + (number == 2 ? "UGRD" : "VGRD") + " message for " +
-               windfield::format_time(t));
+               sdk::format_utc_time(t));
       }
 
       std::size_t count = 0;
@@ -185,7 +187,7 @@ windfield::WindField read_grib2_wind(const Grib2Options& opt) {
   }
   for (const auto& [t, uv] : by_time) {
     if (uv.first.values.empty() || uv.second.values.empty()) {
-      throw std::runtime_error("wind.grib2: " + windfield::format_time(t) + " has " +
+      throw std::runtime_error("wind.grib2: " + sdk::format_utc_time(t) + " has " +
                                (uv.first.values.empty() ? "VGRD but no UGRD" : "UGRD but no VGRD") +
                                " (" + (uv.first.values.empty() ? uv.second.where : uv.first.where) +
                                ")");
@@ -253,7 +255,7 @@ windfield::WindField read_grib2_wind(const Grib2Options& opt) {
     const bool rotate =
         grid.type == "lambert" && (uv.first.grid_relative || uv.second.grid_relative);
     if (uv.first.grid_relative != uv.second.grid_relative) {
-      throw std::runtime_error("wind.grib2: " + windfield::format_time(t) +
+      throw std::runtime_error("wind.grib2: " + sdk::format_utc_time(t) +
                                ": UGRD and VGRD disagree on grid-relative components");
     }
     for (std::size_t k = 0; k < keep.size(); ++k) {
@@ -306,8 +308,8 @@ void Grib2Wind::configure(const sdk::PluginContext& context) {
   field_ = std::move(f);
   if (context.log.enabled(sdk::LogLevel::info)) {
     context.log.info("wind.grib2: " + std::to_string(field_.records()) + " records (" +
-                     windfield::format_time(field_.times().front()) + " .. " +
-                     windfield::format_time(field_.times().back()) + ") x " +
+                     sdk::format_utc_time(field_.times().front()) + " .. " +
+                     sdk::format_utc_time(field_.times().back()) + ") x " +
                      std::to_string(field_.locations()) + " points from " +
                      std::to_string(opt.files.size()) + " file(s)");
   }

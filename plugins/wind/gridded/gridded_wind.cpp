@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "vertisim/sdk/utc_time.hpp"
 #include "wind_csv.hpp"
 #include "wind_time.hpp"
 
@@ -31,8 +32,8 @@ void GriddedWind::configure(const sdk::PluginContext& context) {
   field_ = std::move(f);
   if (context.log.enabled(sdk::LogLevel::info)) {
     context.log.info("wind.gridded: " + file + ": " + std::to_string(field_.records()) +
-                     " records (" + windfield::format_time(field_.times().front()) + " .. " +
-                     windfield::format_time(field_.times().back()) + ") x " +
+                     " records (" + sdk::format_utc_time(field_.times().front()) + " .. " +
+                     sdk::format_utc_time(field_.times().back()) + ") x " +
                      std::to_string(field_.locations()) +
                      (field_.is_rectilinear() ? " grid points" : " scattered points") + " x " +
                      std::to_string(field_.levels()) + " levels");

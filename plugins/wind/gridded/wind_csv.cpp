@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "vertisim/sdk/units.hpp"
+#include "vertisim/sdk/utc_time.hpp"
 #include "vertisim/sdk/wind_model.hpp"
 #include "wind_time.hpp"
 
@@ -217,9 +218,9 @@ WindField read_wind_csv(std::istream& in, const std::string& name) {
       for (std::size_t s = 0; s < slots; ++s) {
         if (!seen[s]) {
           const Key& k = slot_keys[s];
-          r.fail("time " + format_time(current_time) + " (from line " + std::to_string(group_line) +
-                 ") lacks point (" + std::to_string(std::get<0>(k)) + ", " +
-                 std::to_string(std::get<1>(k)) + ", " + std::to_string(std::get<2>(k)) +
+          r.fail("time " + sdk::format_utc_time(current_time) + " (from line " +
+                 std::to_string(group_line) + ") lacks point (" + std::to_string(std::get<0>(k)) +
+                 ", " + std::to_string(std::get<1>(k)) + ", " + std::to_string(std::get<2>(k)) +
                  " m) present at the first time");
         }
       }
@@ -334,8 +335,8 @@ WindField read_wind_csv(std::istream& in, const std::string& name) {
     if (times.empty() || *t != current_time) {
       if (!times.empty()) {
         if (*t < current_time)
-          r.fail("time goes backwards: " + format_time(*t) + " after " + format_time(current_time) +
-                 " (rows must be sorted by time)");
+          r.fail("time goes backwards: " + sdk::format_utc_time(*t) + " after " +
+                 sdk::format_utc_time(current_time) + " (rows must be sorted by time)");
         close_group();
       }
       times.push_back(*t);
@@ -347,7 +348,7 @@ WindField read_wind_csv(std::istream& in, const std::string& name) {
     if (times.size() == 1) {
       if (!first_set.insert(key).second)
         r.fail("point (" + std::to_string(lat) + ", " + std::to_string(lon) +
-               ") repeated at time " + format_time(*t));
+               ") repeated at time " + sdk::format_utc_time(*t));
       first_keys.push_back(key);
       group.push_back(w);
       ++group_count;
@@ -366,7 +367,7 @@ WindField read_wind_csv(std::istream& in, const std::string& name) {
     ++expected;
     if (seen[s])
       r.fail("point (" + std::to_string(lat) + ", " + std::to_string(lon) + ") repeated at time " +
-             format_time(*t));
+             sdk::format_utc_time(*t));
     seen[s] = 1;
     group[s] = w;
     ++group_count;

@@ -14,4 +14,5 @@
 #include "vertisim/sdk/params.hpp"
 #include "vertisim/sdk/plugin.hpp"
 #include "vertisim/sdk/units.hpp"
+#include "vertisim/sdk/utc_time.hpp"
 #include "vertisim/sdk/wind_model.hpp"

@@ -59,6 +59,9 @@ int validate_command(const GlobalOptions& global, const ScenarioOptions& scenari
   ScenarioPlugins plugins = load_plugins(catalog, scenario);
   const std::size_t passengers =
       generate_passengers(scenario, plugins).size();  // demand errors too
+  network::DayInputs layouts;
+  layouts.network = scenario.network;
+  apply_layouts(scenario, layouts);  // layout-preset errors too
   std::printf(
       "%s: valid scenario '%s': %zu vertiports, fleet %d, plugins %s %s %s %s %s, %zu output "
       "sinks, %zu passengers\n",

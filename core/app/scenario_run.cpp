@@ -106,6 +106,32 @@ flight::ProfileSpec read_profile(const sdk::ParamNode& node) {
   return spec;
 }
 
+void apply_layouts(const config::Scenario& scenario, network::DayInputs& inputs) {
+  inputs.layout.taxi_out_s = scenario.operations.taxi_out_s;
+  inputs.layout.taxi_in_s = scenario.operations.taxi_in_s;
+  inputs.layout.fato_separation_s = scenario.operations.fato_separation_s;
+  inputs.layouts.assign(inputs.network.vertiports.size(), inputs.layout);
+  for (std::size_t i = 0; i < scenario.vertiport_operations.size() && i < inputs.layouts.size();
+       ++i) {
+    const config::VertiportOperations& o = scenario.vertiport_operations[i];
+    sdk::VertiportInfo& info = inputs.network.vertiports[i];
+    network::VertiportLayout& layout = inputs.layouts[i];
+    if (!o.layout.empty()) {
+      const int fato_pads = info.fato_pads;
+      try {
+        network::apply_layout_preset(o.layout, info, layout);
+      } catch (const std::invalid_argument& e) {
+        throw sdk::ParamError(o.layout_mark, "network.vertiports." + std::to_string(i) + ".layout",
+                              e.what());
+      }
+      if (o.fato_pads_given) info.fato_pads = fato_pads;
+    }
+    if (o.taxi_out_s) layout.taxi_out_s = *o.taxi_out_s;
+    if (o.taxi_in_s) layout.taxi_in_s = *o.taxi_in_s;
+    if (o.fato_separation_s) layout.fato_separation_s = *o.fato_separation_s;
+  }
+}
+
 std::vector<sdk::PassengerRequest> generate_passengers(const config::Scenario& scenario,
                                                        ScenarioPlugins& plugins) {
   auto passengers = plugins.demand.call("generate", [&](sdk::DemandModel& d) {
@@ -150,9 +176,7 @@ RunReport run_scenario(const config::Scenario& scenario, ScenarioPlugins& plugin
   inputs.operations.deboarding_s = scenario.operations.deboarding_s;
   inputs.operations.drain_s = scenario.operations.drain_s;
   inputs.operations.arrivals_first = scenario.operations.arrivals_first;
-  inputs.layout.taxi_out_s = scenario.operations.taxi_out_s;
-  inputs.layout.taxi_in_s = scenario.operations.taxi_in_s;
-  inputs.layout.fato_separation_s = scenario.operations.fato_separation_s;
+  apply_layouts(scenario, inputs);
   inputs.airspace.enabled = scenario.airspace.separation;
   inputs.airspace.capacity = scenario.airspace.waypoint_capacity;
   inputs.passengers = generate_passengers(scenario, plugins);

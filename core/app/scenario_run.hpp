@@ -57,6 +57,10 @@ ScenarioPlugins load_plugins(const plugin::PluginCatalog& catalog,
 // The flight profile of a scenario's `flight_profile:` subtree (unknown keys rejected).
 flight::ProfileSpec read_profile(const sdk::ParamNode& node);
 
+// The vertiports' ground times and FATO counts: `operations`, then each vertiport's layout
+// preset and its own keys. Throws sdk::ParamError for an unknown preset.
+void apply_layouts(const config::Scenario& scenario, network::DayInputs& inputs);
+
 // The day's passengers from the demand plugin, checked (valid vertiports, sorted, in the horizon).
 std::vector<sdk::PassengerRequest> generate_passengers(const config::Scenario& scenario,
                                                        ScenarioPlugins& plugins);

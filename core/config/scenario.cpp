@@ -204,7 +204,7 @@ GeoPoint read_relative_position(const Params& vp, const std::vector<Params>& all
   return geo::destination(earlier.vertiports[*index].position, course, distance);
 }
 
-void read_network(const Params& net, NetworkInfo& out) {
+void read_network(const Params& net, NetworkInfo& out, std::vector<VertiportOperations>& ops) {
   accept_keys(net, {"vertiports"});
   if (!net.has("vertiports")) {
     throw ParamError(net.mark(), net.path_of("vertiports"), "missing required key 'vertiports'",
@@ -217,7 +217,8 @@ void read_network(const Params& net, NetworkInfo& out) {
   }
   for (std::size_t i = 0; i < list.size(); ++i) {
     const Params& vp = list[i];
-    accept_keys(vp, {"id", "name", "position", "from", "fato_pads", "parking_pads", "chargers"});
+    accept_keys(vp, {"id", "name", "position", "from", "fato_pads", "parking_pads", "chargers",
+                     "layout", "taxi_out", "taxi_in", "fato_separation"});
     VertiportInfo v;
     v.id = vp.require_string("id");
     if (!is_word(v.id, "_-")) {
@@ -251,6 +252,15 @@ void read_network(const Params& net, NetworkInfo& out) {
                   " parking pads",
               "each charger serves one parking pad: chargers must be at most parking_pads");
     }
+    VertiportOperations o;
+    o.layout = vp.string("layout", "");
+    if (const ParamNode* l = vp.node().find("layout")) o.layout_mark = l->mark;
+    o.fato_pads_given = vp.has("fato_pads");
+    if (vp.has("taxi_out")) o.taxi_out_s = vp.quantity("taxi_out", "30 s", {0.0, kInf});
+    if (vp.has("taxi_in")) o.taxi_in_s = vp.quantity("taxi_in", "30 s", {0.0, kInf});
+    if (vp.has("fato_separation"))
+      o.fato_separation_s = vp.quantity("fato_separation", "30 s", {0.0, kInf});
+    ops.push_back(std::move(o));
     out.vertiports.push_back(std::move(v));
   }
 }
@@ -398,7 +408,7 @@ Scenario parse(ParamNode document, const std::string& file_label, const fs::path
   }
   s.horizon_s = root.quantity("horizon", kDefaultHorizon, {1e-3, kInf});
 
-  read_network(root.child("network"), s.network);
+  read_network(root.child("network"), s.network, s.vertiport_operations);
   read_fleet(root.child("fleet"), s.network, s.fleet);
   read_plugins(root.child("plugins"), base_dir, file_label, s);
   read_operations(root, s);

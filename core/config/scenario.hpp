@@ -19,6 +19,9 @@
 //         fato_pads: 1           integer >= 1, default 1
 //         parking_pads: 8        integer >= 0, default 8
 //         chargers: 8            integer 0..parking_pads, default = parking_pads
+//         layout: single_fato    optional named layout (single_fato, two_fato): FATO count and
+//                                ground times; explicit keys win over it
+//         taxi_out / taxi_in / fato_separation: 30 s   optional, override `operations`
 //       - id: B                  exactly one of position / from:
 //         from: {vertiport: A, course: 13 deg, distance: 80 mi}
 //                                the point at that great-circle initial course (plain number =
@@ -97,6 +100,15 @@ struct OperationsSpec {
   bool arrivals_first = true;
 };
 
+// Per-vertiport overrides of the operations' ground times, and a named layout preset (its names
+// and values live with the vertiport model, network/vertiport.hpp; the host applies them).
+struct VertiportOperations {
+  std::string layout;  // "" when none is named
+  sdk::SourceMark layout_mark;
+  bool fato_pads_given = false;  // an explicit fato_pads wins over the preset's
+  std::optional<double> taxi_out_s, taxi_in_s, fato_separation_s;
+};
+
 struct AirspaceOptions {
   bool separation = true;
   int waypoint_capacity = 1;
@@ -113,6 +125,7 @@ struct Scenario {
   PluginChoice wind, aircraft, charger, demand, dispatch;
   std::optional<PluginChoice> planner;
   OperationsSpec operations;
+  std::vector<VertiportOperations> vertiport_operations;  // parallel to network.vertiports
   AirspaceOptions airspace;
   sdk::ParamNode flight_profile;  // the `flight_profile:` subtree (an empty map if absent)
   std::vector<PluginChoice> outputs;

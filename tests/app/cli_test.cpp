@@ -191,6 +191,29 @@ TEST(Cli, UnwritableOutputFolderFailsWithoutLeavingFiles) {
   EXPECT_TRUE(fs::is_empty(out));
 }
 
+TEST(Cli, UnknownLayoutPresetIsLocatedWithTheKnownOnes) {
+  const Result r =
+      vertisim("validate " + kDefaultScenario + " --set network.vertiports.0.layout=tripple_fato");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(
+      r.output.find(
+          "network.vertiports.0.layout: unknown vertiport layout preset 'tripple_fato' (known: "
+          "single_fato, two_fato)"),
+      std::string::npos)
+      << r.output;
+}
+
+TEST(Cli, LayoutPresetAndGroundTimesChangeTheRun) {
+  const Result base = vertisim("run " + kDefaultScenario + " --no-outputs");
+  const Result two = vertisim("run " + kDefaultScenario +
+                              " --no-outputs --set network.vertiports.0.layout=two_fato"
+                              " --set network.vertiports.1.taxi_out=\"3 min\"");
+  ASSERT_EQ(base.exit_code, 0) << base.output;
+  ASSERT_EQ(two.exit_code, 0) << two.output;
+  EXPECT_NE(base.output.substr(base.output.find("passengers.trip_s.mean")),
+            two.output.substr(two.output.find("passengers.trip_s.mean")));
+}
+
 TEST(Cli, SetOverridesAScenarioValue) {
   TempFolder folder("set");
   const Result r =

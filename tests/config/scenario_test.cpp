@@ -287,11 +287,24 @@ TEST(ScenarioErrors, UnknownTopLevelKey) {
             "outputs, plugins, seed, start)");
 }
 
+TEST(Scenario, VertiportGroundTimesAndLayoutAreKeptPerVertiport) {
+  const Scenario s = parse(replace(kValid, "fato_pads: 1",
+                                   "fato_pads: 1\n      layout: two_fato\n      taxi_in: 1 min"));
+  ASSERT_EQ(s.vertiport_operations.size(), 2u);
+  EXPECT_EQ(s.vertiport_operations[0].layout, "two_fato");
+  EXPECT_TRUE(s.vertiport_operations[0].fato_pads_given);
+  ASSERT_TRUE(s.vertiport_operations[0].taxi_in_s.has_value());
+  EXPECT_DOUBLE_EQ(*s.vertiport_operations[0].taxi_in_s, 60.0);
+  EXPECT_FALSE(s.vertiport_operations[0].taxi_out_s.has_value());
+  EXPECT_TRUE(s.vertiport_operations[1].layout.empty());
+}
+
 TEST(ScenarioErrors, UnknownNestedKey) {
-  EXPECT_EQ(error_in(replace(kValid, "fato_pads: 1", "fato_pad: 1")),
-            "s.yaml:11:7: network.vertiports.0.fato_pad: unknown key 'fato_pad'; did you mean "
-            "'fato_pads'? (known keys: chargers, fato_pads, from, id, name, parking_pads, "
-            "position)");
+  EXPECT_EQ(
+      error_in(replace(kValid, "fato_pads: 1", "fato_pad: 1")),
+      "s.yaml:11:7: network.vertiports.0.fato_pad: unknown key 'fato_pad'; did you mean "
+      "'fato_pads'? (known keys: chargers, fato_pads, fato_separation, from, id, layout, name, "
+      "parking_pads, position, taxi_in, taxi_out)");
   EXPECT_EQ(error_in(replace(kValid, "course: 13 deg", "cours: 13 deg")),
             "s.yaml:15:28: network.vertiports.1.from.cours: unknown key 'cours'; did you mean "
             "'course'? (known keys: course, distance, vertiport)");

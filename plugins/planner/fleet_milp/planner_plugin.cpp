@@ -1,0 +1,32 @@
+#include "planner_plugin.hpp"
+
+#include <limits>
+#include <string>
+
+namespace vertisim::plugins::planner {
+
+void FleetMilpPlanner::configure(const sdk::PluginContext& context) {
+  const sdk::Params& params = context.params;
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  MilpOptions o;
+  o.time_limit_s = params.quantity("time_limit", "60 s", {0.0, inf});
+  if (!(o.time_limit_s > 0.0)) params.fail("time_limit", "must be greater than zero");
+  o.relative_gap = params.fraction("relative_gap", 0.0, {0.0, 1.0});
+  o.threads = static_cast<int>(params.integer("threads", 1, {1.0, 64.0}));
+  o.seed = static_cast<std::uint64_t>(
+      params.integer("seed", static_cast<std::int64_t>(context.seed & 0x7fffffffULL), {0.0, 2147483647.0}));
+  o.flight_weight = params.number("flight_weight", 1e-5, {0.0, 1.0});
+  o.formulation = params.choice("formulation", {"strengthened", "plain"}, "strengthened") == "plain"
+                      ? Formulation::plain
+                      : Formulation::strengthened;
+  o.log_level = static_cast<int>(params.integer("log_level", 1, {0.0, 4.0}));
+  options_ = o;
+  log_ = context.log;
+}
+
+sdk::Plan FleetMilpPlanner::plan(const sdk::PlanningInputs& inputs) {
+  last_ = solve_fleet_milp_report(inputs, options_, log_);
+  return last_.plan;
+}
+
+}  // namespace vertisim::plugins::planner

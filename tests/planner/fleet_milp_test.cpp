@@ -1,0 +1,388 @@
+// Tests of the fleet-size MILP (plugins/planner/fleet_milp): instances solved by hand, the two
+// fixes of the paper's statement, infeasibility reasons, verification of every solved plan,
+// solver limits, the energy-free bound and plain vs strengthened on random instances.
+
+#include "fleet_milp.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include "planner_instances.hpp"
+
+namespace vertisim::plugins::planner {
+namespace {
+
+std::string join(const std::vector<std::string>& lines) {
+  std::string s;
+  for (const std::string& l : lines) s += "\n  " + l;
+  return s;
+}
+
+MilpOptions options(Formulation f = Formulation::strengthened) {
+  MilpOptions o;
+  o.formulation = f;
+  o.time_limit_s = 60.0;
+  o.log_level = 0;
+  return o;
+}
+
+long long flights_of(const sdk::Plan& plan) {
+  long long n = 0;
+  for (const sdk::PlannedFlight& f : plan.flights) n += f.count;
+  return n;
+}
+
+// Every solved plan is checked itself, not only its status.
+void expect_valid(const sdk::PlanningInputs& in, const sdk::Plan& plan) {
+  const std::vector<std::string> problems = verify_plan(in, plan);
+  EXPECT_TRUE(problems.empty()) << join(problems);
+  for (int c : aircraft_at_cuts(in, plan)) EXPECT_EQ(c, plan.fleet_size);
+}
+
+// Two vertiports, 24 one-hour steps, one flight per hour in each direction, τ = 1 step (an
+// aircraft landing in step t+1 may leave again in step t+1), κ levels per flight.
+sdk::PlanningInputs shuttle(int levels, int kappa, std::vector<double> gamma_s, int per_hour = 1) {
+  sdk::PlanningInputs in = test::blank_instance(2, 24, levels, 1, kappa, 3600.0);
+  for (int t = 0; t < 24; ++t) {
+    in.flight_demand[in.index(0, 1, t)] = per_hour;
+    in.flight_demand[in.index(1, 0, t)] = per_hour;
+  }
+  in.charge_time_s = std::move(gamma_s);
+  return in;
+}
+
+// K = 2 levels, κ = 1, 1800 s per level: a full charge 0 -> 2 takes exactly one step.
+//
+// By hand: every step an aircraft either flies, charges or idles. 48 flights need 48 flying
+// steps and 48 levels; a one-step session restores at most 2 levels, so at least 24 charging
+// steps: 72 aircraft-steps in a 24-step day, fleet >= 3. Three aircraft suffice: each repeats
+// "A->B, B->A, charge at A" (3 steps), offset by one step from the next, so every step has one
+// departure each way; 24 is a multiple of 3, so the day closes. Fleet 3, 48 flights.
+TEST(FleetMilp, OneFlightPerHourEachWayNeedsThreeAircraft) {
+  const sdk::PlanningInputs in = shuttle(2, 1, {1800.0, 1800.0});
+  for (Formulation f : {Formulation::strengthened, Formulation::plain}) {
+    const MilpReport r = solve_fleet_milp_report(in, options(f));
+    const sdk::Plan& plan = r.plan;
+    ASSERT_EQ(plan.status, sdk::PlanStatus::optimal) << to_string(f) << ": " << plan.message;
+    EXPECT_EQ(plan.fleet_size, 3) << to_string(f);
+    EXPECT_EQ(flights_of(plan), 48) << to_string(f);
+    EXPECT_NEAR(plan.objective, 3 + 48e-5, 1e-9);
+    EXPECT_DOUBLE_EQ(plan.best_bound, plan.objective);
+    EXPECT_EQ(plan.relative_gap, 0.0);
+    EXPECT_GT(plan.rows, 0);
+    EXPECT_GT(plan.columns, 0);
+    EXPECT_GT(plan.integer_columns, 0);
+    EXPECT_LE(r.lp_bound, plan.objective + 1e-9);
+    EXPECT_GE(r.lp_bound, 2.5 - 1e-6);  // the counting argument holds for the LP too
+    EXPECT_TRUE(r.verification.empty()) << join(r.verification);
+    expect_valid(in, plan);
+    // No departure at the reserve, none landing below it.
+    for (const sdk::PlannedFlight& fl : plan.flights) EXPECT_GE(fl.soc_level, 1);
+  }
+}
+
+// Energy ignored, two aircraft shuttle without ever charging; nobody waits at either end, so the
+// deficit count is 0 + the 2 aircraft in the air at the cut.
+TEST(FleetMilp, EnergyFreeBoundIsBelowTheOptimum) {
+  const sdk::PlanningInputs in = shuttle(2, 1, {1800.0, 1800.0});
+  EXPECT_EQ(energy_free_fleet_bound(in), 2);
+  EXPECT_EQ(deficit_fleet_without_repositioning(in), 2);
+  EXPECT_LE(energy_free_fleet_bound(in), solve_fleet_milp(in, options()).fleet_size);
+}
+
+// K = 3, κ = 2, 1200 s per level (any session of up to 3 levels takes one step).
+//
+// With fix #1 a flight needs level >= 2 and lands at level <= 1, so every flight is followed by
+// a charging step before the aircraft can fly again: 2 steps per flight, 96 aircraft-steps,
+// fleet 4 (four aircraft on "A->B, charge at B, B->A, charge at A", offset by one step).
+// Without the fix (the paper's eq. 3-5 only forbid level 0) an aircraft at level 1 may fly and
+// "land at level -1", clamped to 0: "fly 3->1, fly 1->0, charge 0->3" gives 3 steps per 2
+// flights, 72 aircraft-steps, fleet 3, a plan that flies below the reserve.
+TEST(FleetMilp, ForbiddingLowSocDeparturesChangesTheFleet) {
+  const sdk::PlanningInputs in = shuttle(3, 2, {1200.0, 1200.0, 1200.0});
+  const sdk::Plan fixed = solve_fleet_milp(in, options());
+  ASSERT_EQ(fixed.status, sdk::PlanStatus::optimal) << fixed.message;
+  EXPECT_EQ(fixed.fleet_size, 4);
+  expect_valid(in, fixed);
+
+  MilpOptions paper = options();
+  paper.forbid_below_reserve = false;
+  const MilpReport loose = solve_fleet_milp_report(in, paper);
+  ASSERT_EQ(loose.plan.status, sdk::PlanStatus::optimal) << loose.plan.message;
+  EXPECT_EQ(loose.plan.fleet_size, 3);
+  const std::vector<std::string> problems = verify_plan(in, loose.plan);
+  ASSERT_FALSE(problems.empty());
+  EXPECT_NE(join(problems).find("below the reserve"), std::string::npos) << join(problems);
+  bool low = false;
+  for (const sdk::PlannedFlight& f : loose.plan.flights) low = low || f.soc_level < 2;
+  EXPECT_TRUE(low);
+}
+
+// The instance of the first test. The paper's count, eq. 2, is "idle in step 0 + sessions
+// starting in step 0". An optimiser of that count keeps aircraft in the air during step 0 (it
+// even adds aircraft that fly then), so the count can fall to 0 while at least 3 aircraft exist;
+// counting every aircraft at the cut (fix #2) gives 3.
+TEST(FleetMilp, CountingAircraftAcrossTheBoundaryChangesTheFleet) {
+  const sdk::PlanningInputs in = shuttle(2, 1, {1800.0, 1800.0});
+  MilpOptions paper = options();
+  paper.count_boundary_aircraft = false;
+  const sdk::Plan naive = solve_fleet_milp(in, paper);
+  ASSERT_EQ(naive.status, sdk::PlanStatus::optimal) << naive.message;
+  EXPECT_LT(naive.fleet_size, 3);  // what the naive count reports
+  const std::vector<int> cuts = aircraft_at_cuts(in, naive);
+  ASSERT_FALSE(cuts.empty());
+  EXPECT_GE(cuts.front(), 3);  // what actually exists
+  EXPECT_TRUE(std::all_of(cuts.begin(), cuts.end(), [&](int c) { return c == cuts.front(); }));
+  const std::vector<std::string> problems = verify_plan(in, naive);
+  EXPECT_NE(join(problems).find("fleet_size is"), std::string::npos) << join(problems);
+
+  const sdk::Plan counted = solve_fleet_milp(in, options());
+  EXPECT_EQ(counted.fleet_size, 3);
+  EXPECT_GT(cuts.front(), naive.fleet_size);
+}
+
+// K = 4, κ = 1, γ = 1200, 2400, 3600, 7200 s (the taper: higher levels charge slower).
+// Sessions: 0->2 takes 3600 s = 1 step (2 levels per step); 0->3 takes 2 steps (1.5 per step);
+// 0->4 takes 4 steps (1 per step); everything else is slower per level.
+//
+// By hand: with 3 aircraft there are 72 aircraft-steps, 48 of them flying, so 24 charging steps
+// must restore 48 levels: every session must be a one-step 0->2 top-up. Charging to full
+// (0->4) would cost 2 steps per flight, 96 aircraft-steps, a fleet of 4.
+TEST(FleetMilp, NonlinearChargingTopsUpInShortSessions) {
+  const sdk::PlanningInputs in = shuttle(4, 1, {1200.0, 2400.0, 3600.0, 7200.0});
+  EXPECT_EQ(charge_steps(in, 0, 2), 1);
+  EXPECT_EQ(charge_steps(in, 0, 3), 2);
+  EXPECT_EQ(charge_steps(in, 0, 4), 4);
+  const sdk::Plan plan = solve_fleet_milp(in, options());
+  ASSERT_EQ(plan.status, sdk::PlanStatus::optimal) << plan.message;
+  EXPECT_EQ(plan.fleet_size, 3);
+  ASSERT_FALSE(plan.charges.empty());
+  int sessions = 0;
+  for (const sdk::PlannedCharge& c : plan.charges) {
+    EXPECT_EQ(c.from_level, 0);
+    EXPECT_EQ(c.to_level, 2);  // a top-up to half of the usable range, never to full
+    sessions += c.count;
+  }
+  EXPECT_EQ(sessions, 24);
+  expect_valid(in, plan);
+}
+
+TEST(FleetMilp, DemandNoLevelCanServeIsInfeasibleWithItsCause) {
+  sdk::PlanningInputs in = shuttle(4, 1, {900.0, 900.0, 900.0, 900.0});
+  in.flight_levels[in.index(0, 1, 5)] = 5;  // κ = 5 > K = 4 for the flight 0 -> 1 in step 5
+  const sdk::Plan plan = solve_fleet_milp(in, options());
+  EXPECT_EQ(plan.status, sdk::PlanStatus::infeasible);
+  EXPECT_NE(plan.message.find("0->1"), std::string::npos) << plan.message;
+  EXPECT_NE(plan.message.find("step 5"), std::string::npos) << plan.message;
+  EXPECT_NE(plan.message.find("kappa = 5"), std::string::npos) << plan.message;
+  EXPECT_NE(plan.message.find("below the"), std::string::npos) << plan.message;
+  EXPECT_TRUE(plan.flights.empty());
+  // The same reason without solving.
+  const std::vector<std::string> why = structural_infeasibilities(in);
+  ASSERT_EQ(why.size(), 1u);
+  EXPECT_NE(why.front().find("step 5"), std::string::npos);
+}
+
+TEST(FleetMilp, NoChargerAnywhereIsInfeasible) {
+  sdk::PlanningInputs in = shuttle(4, 1, {900.0, 900.0, 900.0, 900.0});
+  in.chargers = {0, 0};
+  const sdk::Plan plan = solve_fleet_milp(in, options());
+  EXPECT_EQ(plan.status, sdk::PlanStatus::infeasible);
+  EXPECT_NE(plan.message.find("no vertiport has a charger"), std::string::npos) << plan.message;
+}
+
+// κ = K = 2: every flight needs a full 0 -> 2 session (one step). 96 flights a day need 96
+// sessions; one charger per vertiport gives 2 x 24 = 48 session-steps: infeasible because of the
+// chargers (without the limits it is feasible).
+TEST(FleetMilp, ChargerLimitsMakeItInfeasibleAndSaySo) {
+  sdk::PlanningInputs in = shuttle(2, 2, {1800.0, 1800.0}, 2);
+  in.chargers = {1, 1};
+  for (Formulation f : {Formulation::strengthened, Formulation::plain}) {
+    const sdk::Plan plan = solve_fleet_milp(in, options(f));
+    EXPECT_EQ(plan.status, sdk::PlanStatus::infeasible) << to_string(f) << ": " << plan.message;
+    EXPECT_NE(plan.message.find("charger"), std::string::npos) << plan.message;
+  }
+  in.chargers = {-1, -1};
+  const sdk::Plan unlimited = solve_fleet_milp(in, options());
+  ASSERT_EQ(unlimited.status, sdk::PlanStatus::optimal) << unlimited.message;
+  expect_valid(in, unlimited);
+}
+
+// With enough chargers the limit is respected by the plan, and a tighter one costs aircraft.
+TEST(FleetMilp, ChargerLimitsAreRespected) {
+  sdk::PlanningInputs in = shuttle(2, 1, {1800.0, 1800.0});
+  const int free_fleet = solve_fleet_milp(in, options()).fleet_size;
+  in.chargers = {1, 1};
+  const sdk::Plan plan = solve_fleet_milp(in, options());
+  ASSERT_EQ(plan.status, sdk::PlanStatus::optimal) << plan.message;
+  EXPECT_GE(plan.fleet_size, free_fleet);
+  expect_valid(in, plan);  // includes "sessions in progress <= chargers" at every step
+}
+
+TEST(FleetMilp, PeriodicDayClosesAndFlowsAreConserved) {
+  const sdk::PlanningInputs in = test::random_instance(11, 3, 16, 5, true);
+  const sdk::Plan plan = solve_fleet_milp(in, options());
+  ASSERT_EQ(plan.status, sdk::PlanStatus::optimal) << plan.message;
+  expect_valid(in, plan);
+  // Replaying the day from initial_idle returns to initial_idle (verify_plan checks each
+  // (i, k, t) on the way); the same number of aircraft is present at every one of the S cuts.
+  const std::vector<int> cuts = aircraft_at_cuts(in, plan);
+  ASSERT_EQ(cuts.size(), static_cast<std::size_t>(in.steps));
+  for (int c : cuts) EXPECT_EQ(c, plan.fleet_size);
+  int idle = 0;
+  for (int v : plan.initial_idle) idle += v;
+  EXPECT_LE(idle, plan.fleet_size);
+}
+
+TEST(FleetMilp, VerifyPlanCatchesBrokenPlans) {
+  const sdk::PlanningInputs in = shuttle(2, 1, {1800.0, 1800.0});
+  const sdk::Plan good = solve_fleet_milp(in, options());
+  ASSERT_EQ(good.status, sdk::PlanStatus::optimal);
+  ASSERT_TRUE(verify_plan(in, good).empty());
+
+  sdk::Plan missing = good;
+  missing.flights.erase(missing.flights.begin());
+  const std::string m = join(verify_plan(in, missing));
+  EXPECT_NE(m.find("demanded"), std::string::npos) << m;
+
+  sdk::Plan reserve = good;
+  reserve.flights.front().soc_level = 0;
+  EXPECT_NE(join(verify_plan(in, reserve)).find("level 0"), std::string::npos);
+
+  sdk::Plan more = good;
+  more.fleet_size += 1;
+  EXPECT_NE(join(verify_plan(in, more)).find("fleet_size is"), std::string::npos);
+
+  // A departure at a level no aircraft has there: conservation fails at that (i, k, t), and the
+  // aircraft that should have left stays, so the day no longer closes either.
+  sdk::Plan wrong_level = good;
+  auto it = std::find_if(wrong_level.flights.begin(), wrong_level.flights.end(),
+                         [&](const sdk::PlannedFlight& f) { return f.soc_level < in.soc_levels; });
+  ASSERT_NE(it, wrong_level.flights.end());
+  ++it->soc_level;
+  const std::string s = join(verify_plan(in, wrong_level));
+  EXPECT_NE(s.find("only"), std::string::npos) << s;
+  EXPECT_NE(s.find("does not close"), std::string::npos) << s;
+
+  sdk::Plan extra = good;
+  extra.charges.push_back({0, 3, 0, 2, 1});  // a session from nowhere: flows no longer balance
+  EXPECT_FALSE(verify_plan(in, extra).empty());
+}
+
+TEST(FleetMilp, PlainAndStrengthenedAgreeOnRandomInstances) {
+  int optimal = 0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    const int vertiports = 2 + static_cast<int>(seed % 2);
+    const sdk::PlanningInputs in = test::random_instance(seed, vertiports, 12, 4, seed % 3 == 0);
+    const sdk::Plan strong = solve_fleet_milp(in, options(Formulation::strengthened));
+    const sdk::Plan plain = solve_fleet_milp(in, options(Formulation::plain));
+    ASSERT_EQ(strong.status, plain.status) << "seed " << seed << ": " << strong.message << " | " << plain.message;
+    if (strong.status != sdk::PlanStatus::optimal) continue;
+    ++optimal;
+    EXPECT_EQ(strong.fleet_size, plain.fleet_size) << "seed " << seed;
+    EXPECT_EQ(flights_of(strong), flights_of(plain)) << "seed " << seed;
+    EXPECT_NEAR(strong.objective, plain.objective, 1e-9) << "seed " << seed;
+    EXPECT_LT(strong.columns, plain.columns);  // dominated sessions removed
+    expect_valid(in, strong);
+    expect_valid(in, plain);
+    EXPECT_LE(energy_free_fleet_bound(in), strong.fleet_size) << "seed " << seed;
+  }
+  EXPECT_GE(optimal, 5);
+}
+
+// Energy-free, repositioning allowed. A peak of 2 departures at A in step 2 (back in step 4)
+// and one at B in step 8 (back in step 10): without repositioning A and B each need 2 aircraft
+// of their own (deficit count 4); two aircraft serve both peaks by repositioning in between.
+TEST(FleetMilp, DeficitCountWithoutRepositioningIsNotALowerBound) {
+  sdk::PlanningInputs in = test::blank_instance(2, 12, 1, 1, 0, 3600.0);
+  in.flight_demand[in.index(0, 1, 2)] = 2;
+  in.flight_demand[in.index(1, 0, 3)] = 2;
+  in.flight_demand[in.index(1, 0, 8)] = 2;
+  in.flight_demand[in.index(0, 1, 9)] = 2;
+  EXPECT_EQ(deficit_fleet_without_repositioning(in), 4);
+  EXPECT_EQ(energy_free_fleet_bound(in), 2);
+  const sdk::Plan plan = solve_fleet_milp(in, options());
+  ASSERT_EQ(plan.status, sdk::PlanStatus::optimal) << plan.message;
+  EXPECT_EQ(plan.fleet_size, 2);
+  EXPECT_EQ(flights_of(plan), 12);  // 8 demanded + 4 repositioning
+  expect_valid(in, plan);
+}
+
+TEST(FleetMilp, TimeLimitOnAHardInstanceIsRespected) {
+  test::PaperInstanceOptions o;
+  o.levels = 16;
+  const sdk::PlanningInputs in = test::paper_instance(o);
+  MilpOptions opt = options();
+  opt.time_limit_s = 1.5;
+  const auto t0 = std::chrono::steady_clock::now();
+  const sdk::Plan plan = solve_fleet_milp(in, opt);
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_LT(elapsed, opt.time_limit_s + 2.0);
+  EXPECT_LE(plan.solve_s, elapsed + 1e-6);
+  EXPECT_TRUE(plan.status == sdk::PlanStatus::time_limit_no_solution || plan.status == sdk::PlanStatus::feasible)
+      << sdk::to_string(plan.status) << ": " << plan.message;
+  EXPECT_NE(plan.message.find("time limit"), std::string::npos) << plan.message;
+  if (plan.status == sdk::PlanStatus::feasible) {
+    EXPECT_LE(plan.best_bound, plan.objective);
+    expect_valid(in, plan);
+  }
+}
+
+TEST(FleetMilp, ChargeStepsRoundUpOnce) {
+  sdk::PlanningInputs in = test::blank_instance(2, 4, 3, 1, 1, 300.0);
+  in.charge_time_s = {200.0, 400.0, std::numeric_limits<double>::infinity()};
+  EXPECT_EQ(charge_steps(in, 0, 1), 1);   // 200 s: at least one step
+  EXPECT_EQ(charge_steps(in, 0, 2), 2);   // 600 s on 300 s steps: exactly 2, not 3
+  EXPECT_EQ(charge_steps(in, 1, 2), 2);   // 400 s
+  EXPECT_EQ(charge_steps(in, 2, 3), -1);  // unreachable
+  EXPECT_EQ(charge_steps(in, 2, 2), -1);
+}
+
+TEST(FleetMilp, MalformedInputsAreReportedNotSolved) {
+  sdk::PlanningInputs in = shuttle(2, 1, {1800.0, 1800.0});
+  in.flight_steps.pop_back();
+  const sdk::Plan plan = solve_fleet_milp(in, options());
+  EXPECT_EQ(plan.status, sdk::PlanStatus::error);
+  EXPECT_NE(plan.message.find("flight_steps"), std::string::npos) << plan.message;
+  sdk::PlanningInputs neg = shuttle(2, 1, {1800.0, -1.0});
+  EXPECT_EQ(solve_fleet_milp(neg, options()).status, sdk::PlanStatus::error);
+}
+
+TEST(FleetMilp, ThreadsAndSeedDoNotChangeTheOptimum) {
+  const sdk::PlanningInputs in = test::random_instance(4, 2, 12, 4);
+  MilpOptions opt = options();
+  const sdk::Plan one = solve_fleet_milp(in, opt);
+  opt.threads = 2;
+  opt.seed = 12345;
+  const sdk::Plan two = solve_fleet_milp(in, opt);
+  ASSERT_EQ(one.status, sdk::PlanStatus::optimal) << one.message;
+  ASSERT_EQ(two.status, sdk::PlanStatus::optimal) << two.message;
+  EXPECT_NEAR(one.objective, two.objective, 1e-9);
+  expect_valid(in, two);
+}
+
+TEST(FleetMilp, SolverMessagesGoToTheLog) {
+  struct Sink {
+    std::vector<std::string> lines;
+  } sink;
+  const sdk::Log log(
+      [](void* ctx, sdk::LogLevel, std::string_view m) { static_cast<Sink*>(ctx)->lines.emplace_back(m); }, &sink,
+      sdk::LogLevel::trace);
+  MilpOptions opt = options();
+  opt.log_level = 1;
+  const sdk::Plan plan = solve_fleet_milp(shuttle(2, 1, {1800.0, 1800.0}), opt, log);
+  ASSERT_EQ(plan.status, sdk::PlanStatus::optimal);
+  const auto cbc = std::count_if(sink.lines.begin(), sink.lines.end(),
+                                 [](const std::string& l) { return l.rfind("cbc: ", 0) == 0; });
+  const auto ours = std::count_if(sink.lines.begin(), sink.lines.end(),
+                                  [](const std::string& l) { return l.rfind("planner: ", 0) == 0; });
+  EXPECT_GT(cbc, 0);
+  EXPECT_GT(ours, 0);
+}
+
+}  // namespace
+}  // namespace vertisim::plugins::planner

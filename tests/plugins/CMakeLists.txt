@@ -1,4 +1,4 @@
-# Unit tests of the reference plugins. Each test builds its plugin class directly from the
+# Unit tests of the shipped plugins. Each test builds its plugin class directly from the
 # plugin's <library>_impl target.
 function(vertisim_reference_plugin_test test impl)
   add_executable(${test} ${ARGN})
@@ -17,3 +17,9 @@ vertisim_reference_plugin_test(plugin_first_available_test vertisim_dispatch_fir
   first_available_test.cpp)
 vertisim_reference_plugin_test(plugin_output_basic_test vertisim_output_basic_impl
   output_basic_test.cpp)
+vertisim_reference_plugin_test(plugin_cc_taper_test vertisim_charger_cc_taper_impl cc_taper_test.cpp)
+vertisim_reference_plugin_test(plugin_autoregressive_test vertisim_demand_autoregressive_impl
+  autoregressive_test.cpp)
+vertisim_reference_plugin_test(plugin_csv_demand_test vertisim_demand_csv_impl csv_demand_test.cpp)
+vertisim_reference_plugin_test(plugin_output_sqlite_test vertisim_output_sqlite_impl
+  output_sqlite_test.cpp)

@@ -13,16 +13,11 @@ namespace vertisim::plugins {
 namespace {
 
 using test::configure;
+using test::network;
 using test::params_list;
 using test::params_map;
 
 constexpr double kDay = 86400.0;
-
-sdk::NetworkInfo network(std::initializer_list<const char*> ids) {
-  sdk::NetworkInfo n;
-  for (const char* id : ids) n.vertiports.push_back({id, id, {}, 1, 4, 2});
-  return n;
-}
 
 std::vector<sdk::PassengerRequest> run(const sdk::ParamNode& params, std::uint64_t seed,
                                        const sdk::NetworkInfo& net, double horizon = kDay) {

@@ -15,15 +15,15 @@
 #include <system_error>
 #include <vector>
 
-#include "test_support.hpp"
+#include "plugin_test_support.hpp"
 
 namespace vertisim::plugins {
 namespace {
 
 namespace fs = std::filesystem;
 using sdk::Value;
-using test2::configure;
-using test2::params_map;
+using test::configure;
+using test::params_map;
 
 using Rows = std::vector<std::vector<std::string>>;
 

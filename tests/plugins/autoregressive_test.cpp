@@ -9,16 +9,16 @@
 #include <tuple>
 #include <vector>
 
-#include "test_support.hpp"
+#include "plugin_test_support.hpp"
 
 namespace vertisim::plugins {
 namespace {
 
-using test2::configure;
-using test2::maps_list;
-using test2::network;
-using test2::params_list;
-using test2::params_map;
+using test::configure;
+using test::maps_list;
+using test::network;
+using test::params_list;
+using test::params_map;
 
 constexpr double kDay = 86400.0;
 constexpr double kHour = 3600.0;

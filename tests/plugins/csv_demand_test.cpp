@@ -9,15 +9,15 @@
 #include <system_error>
 #include <vector>
 
-#include "test_support.hpp"
+#include "plugin_test_support.hpp"
 
 namespace vertisim::plugins {
 namespace {
 
 namespace fs = std::filesystem;
-using test2::configure;
-using test2::network;
-using test2::params_map;
+using test::configure;
+using test::network;
+using test::params_map;
 
 constexpr std::int64_t kStart = 1561939200;  // 2019-07-01T00:00:00Z
 

@@ -8,14 +8,14 @@
 #include <stdexcept>
 #include <string>
 
-#include "test_support.hpp"
+#include "plugin_test_support.hpp"
 
 namespace vertisim::plugins {
 namespace {
 
-using test2::configure;
-using test2::maps_list;
-using test2::params_map;
+using test::configure;
+using test::maps_list;
+using test::params_map;
 
 constexpr double kCapacity = 160.0 * 3.6e6;  // 160 kWh = 576 MJ
 constexpr double kPower = 315e3;             // 350 kW x 0.9

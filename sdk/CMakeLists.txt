@@ -3,6 +3,7 @@
 # Standard library only. Linked into the host and into every plugin.
 add_library(vertisim_sdk STATIC
   src/atomic_file.cpp
+  src/fleet_planner.cpp
   src/network.cpp
   src/params.cpp
   src/plugin.cpp

@@ -24,7 +24,7 @@ void print_summary(const config::Scenario& s, const RunReport& r) {
   std::printf(
       "scenario %s (seed %llu): %zu vertiports, fleet %d, %zu passengers, %llu events in %.1f ms\n",
       s.name.c_str(), static_cast<unsigned long long>(s.seed), s.network.vertiports.size(),
-      s.fleet.size, r.passengers, static_cast<unsigned long long>(r.events),
+      r.fleet, r.passengers, static_cast<unsigned long long>(r.events),
       r.simulate_wall_s * 1e3);
   std::size_t width = 0;
   for (const auto& m : r.summary.metrics) width = std::max(width, m.name.size());

@@ -66,11 +66,12 @@ int flight_table_command(const GlobalOptions& global, const ScenarioOptions& sce
 namespace vertisim::app {
 
 struct PlanOptions {
-  double step_min = 5.0;  // Δt
-  int soc_levels = 32;    // K levels above the reserve
-  double max_wait_min =
-      5.0;  // flight formation: seats full or the first passenger waited this long
-  std::filesystem::path output;  // plan-inputs: the JSON file; plan: the output folder
+  // Each overrides its `planning` key of the scenario when given.
+  std::optional<double> step_min;      // planning.step, minutes
+  std::optional<int> soc_levels;       // planning.soc_levels
+  std::optional<double> max_wait_min;  // planning.max_wait, minutes
+  std::filesystem::path inputs;        // plan: read these planning inputs instead of building
+  std::filesystem::path output;        // plan-inputs: the JSON file; plan: the output folder
 };
 
 int plan_inputs_command(const GlobalOptions& global, const ScenarioOptions& scenario,

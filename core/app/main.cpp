@@ -100,13 +100,13 @@ int main(int argc, char** argv) {
   PlanOptions plan_options;
   auto add_plan_options = [&](CLI::App* sub) {
     add_scenario_options(sub);
-    sub->add_option("--step", plan_options.step_min, "Minutes per time step")
-        ->capture_default_str();
-    sub->add_option("--levels", plan_options.soc_levels, "SoC levels above the reserve")
-        ->capture_default_str();
+    sub->add_option("--step", plan_options.step_min,
+                    "Minutes per time step (default: planning.step, 5 min)");
+    sub->add_option("--levels", plan_options.soc_levels,
+                    "SoC levels above the reserve (default: planning.soc_levels, 32)");
     sub->add_option("--max-wait", plan_options.max_wait_min,
-                    "Minutes the first passenger waits before a flight forms")
-        ->capture_default_str();
+                    "Minutes the first passenger waits before a flight forms (default: "
+                    "planning.max_wait, 5 min)");
   };
   CLI::App* plan_inputs = cli.add_subcommand(
       "plan-inputs", "Write the optimizer's inputs (f, tau, kappa, gamma) as JSON");
@@ -118,6 +118,9 @@ int main(int argc, char** argv) {
   add_plan_options(plan);
   plan->add_option("-o,--output", plan_options.output,
                    "Output folder (default: <outputs.dir>/plan)");
+  plan->add_option("--inputs", plan_options.inputs,
+                   "Solve these planning inputs (JSON of plan-inputs, maybe hand-edited) instead "
+                   "of the scenario's own");
 
   try {
     cli.parse(argc, argv);

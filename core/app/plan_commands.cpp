@@ -7,11 +7,13 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include "app/commands.hpp"
 #include "app/scenario_run.hpp"
 #include "network/engine_flights.hpp"
 #include "network/flight_demand.hpp"
+#include "planning/plan_file.hpp"
 #include "planning/planning_inputs.hpp"
 #include "vertisim/sdk/atomic_file.hpp"
 
@@ -20,51 +22,21 @@ namespace {
 
 namespace fs = std::filesystem;
 
-sdk::PlanningInputs make_inputs(const config::Scenario& scenario, ScenarioPlugins& plugins,
-                                const PlanOptions& o) {
-  planning::PlanningGrid grid;
-  grid.step_s = o.step_min * 60.0;
-  const double steps = scenario.horizon_s / grid.step_s;
-  if (!(grid.step_s > 0) || std::abs(steps - std::round(steps)) > 1e-9 || steps < 1) {
-    throw sdk::ParamError({"--step", 0, 0}, "",
-                          "the horizon (" + std::to_string(scenario.horizon_s) +
-                              " s) must be a whole number of steps of " +
-                              std::to_string(grid.step_s) + " s");
-  }
-  if (o.soc_levels < 1)
-    throw sdk::ParamError({"--levels", 0, 0}, "", "need at least one SoC level");
-  grid.steps = static_cast<int>(std::round(steps));
-  grid.soc_levels = o.soc_levels;
-  // On the ground around each flight: boarding and taxi out, taxi in and deboarding.
-  grid.before_flight_s = scenario.operations.boarding_s + scenario.operations.taxi_out_s;
-  grid.after_flight_s = scenario.operations.taxi_in_s + scenario.operations.deboarding_s;
-
-  const sdk::AircraftSpec spec =
-      plugins.aircraft.call("spec", [](const sdk::AircraftModel& a) { return a.spec(); });
-  const auto passengers = generate_passengers(scenario, plugins);
-  std::vector<int> demand = network::aggregate_flight_demand(
-      passengers, static_cast<int>(scenario.network.vertiports.size()), grid.steps, grid.step_s,
-      spec.seats, o.max_wait_min * 60.0);
-  network::EngineFlights engine(scenario.network, read_profile(scenario.flight_profile),
-                                *plugins.wind, *plugins.aircraft,
-                                plugins.wind.name() + " or " + plugins.aircraft.name());
-  auto flights = [&](int o, int d, int passengers, double departure_s) {
-    return engine.leg(o, d, passengers, departure_s).estimate();
+// The --step/--levels/--max-wait options as overrides of the scenario's `planning` keys, so that
+// they are checked like the scenario itself.
+config::Scenario load_with(const ScenarioOptions& scenario_options, const PlanOptions& o) {
+  ScenarioOptions so = scenario_options;
+  auto number = [](double v) {
+    std::ostringstream s;
+    s.precision(17);
+    s << v;
+    return s.str();
   };
-  return plugins.charger.call("time_to_charge_s", [&](const sdk::ChargerModel& charger) {
-    return planning::build_planning_inputs(grid, scenario.network, spec, flights, charger,
-                                           std::move(demand));
-  });
-}
-
-config::PluginChoice default_planner() {
-  config::PluginChoice c;
-  c.kind = sdk::PluginKind::planner;
-  c.name = "planner.fleet_milp";
-  c.params = sdk::ParamNode::make_map();
-  c.params_path = "plugins.planner.params";
-  c.instance = "plugins.planner";
-  return c;
+  if (o.step_min) so.overrides.push_back("planning.step=" + number(*o.step_min) + " min");
+  if (o.soc_levels) so.overrides.push_back("planning.soc_levels=" + std::to_string(*o.soc_levels));
+  if (o.max_wait_min)
+    so.overrides.push_back("planning.max_wait=" + number(*o.max_wait_min) + " min");
+  return load(so);
 }
 
 void publish(const fs::path& file, const std::function<void(std::ostream&)>& body) {
@@ -77,11 +49,12 @@ void publish(const fs::path& file, const std::function<void(std::ostream&)>& bod
 
 int plan_inputs_command(const GlobalOptions& global, const ScenarioOptions& scenario_options,
                         const PlanOptions& options) {
-  const config::Scenario scenario = load(scenario_options);
+  const config::Scenario scenario = load_with(scenario_options, options);
   const plugin::PluginCatalog catalog =
       open_catalog(HostOptions{global.plugin_paths, true}, &scenario);
   ScenarioPlugins plugins = load_plugins(catalog, scenario);
-  const sdk::PlanningInputs in = make_inputs(scenario, plugins, options);
+  const sdk::PlanningInputs in =
+      planning_inputs(scenario, plugins, generate_passengers(scenario, plugins));
   if (options.output.empty() || options.output == "-") {
     planning::write_planning_inputs_json(in, std::cout);
   } else {
@@ -96,14 +69,26 @@ int plan_inputs_command(const GlobalOptions& global, const ScenarioOptions& scen
 
 int plan_command(const GlobalOptions& global, const ScenarioOptions& scenario_options,
                  const PlanOptions& options) {
-  config::Scenario scenario = load(scenario_options);
-  if (!scenario.planner) scenario.planner = default_planner();
+  config::Scenario scenario = load_with(scenario_options, options);
+  scenario.planning.plan_dir.clear();  // `plan` always solves
   const plugin::PluginCatalog catalog =
       open_catalog(HostOptions{global.plugin_paths, true}, &scenario);
-  ScenarioPlugins plugins = load_plugins(catalog, scenario);
-  const sdk::PlanningInputs in = make_inputs(scenario, plugins, options);
-  const sdk::Plan plan =
-      plugins.planner.call("plan", [&](sdk::FleetPlanner& p) { return p.plan(in); });
+  ScenarioPlugins plugins = load_plugins(catalog, scenario, /*with_planner=*/true);
+  sdk::RunPlan run;
+  if (!options.inputs.empty()) {
+    run.inputs = planning::read_planning_inputs_json(options.inputs);
+    if (run.inputs.vertiports != static_cast<int>(scenario.network.vertiports.size())) {
+      throw std::runtime_error("the planning inputs in '" + options.inputs.string() + "' have " +
+                               std::to_string(run.inputs.vertiports) +
+                               " vertiports, the scenario " +
+                               std::to_string(scenario.network.vertiports.size()));
+    }
+  } else {
+    run.inputs = planning_inputs(scenario, plugins, generate_passengers(scenario, plugins));
+  }
+  const sdk::PlanningInputs& in = run.inputs;
+  run.plan = plugins.planner.call("plan", [&](sdk::FleetPlanner& p) { return p.plan(in); });
+  const sdk::Plan& plan = run.plan;
 
   std::printf("plan for %s: %s, fleet %d, %zu flight groups, %zu charge groups\n",
               scenario.name.c_str(), sdk::to_string(plan.status), plan.fleet_size,
@@ -139,6 +124,9 @@ int plan_command(const GlobalOptions& global, const ScenarioOptions& scenario_op
         << soc(c.from_level) << ',' << soc(c.to_level) << ',' << c.count << '\n';
     }
   });
+  std::vector<std::string> names;
+  for (const auto& v : ids) names.push_back(v.id);
+  publish(dir / "plan.json", [&](std::ostream& o) { planning::write_plan_json(run, names, o); });
   publish(dir / "plan_summary.json", [&](std::ostream& o) {
     o.precision(17);
     o << "{\n  \"scenario\": \"" << scenario.name << "\",\n  \"status\": \""

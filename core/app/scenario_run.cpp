@@ -10,6 +10,9 @@
 
 #include "kernel/random_streams.hpp"
 #include "network/engine_flights.hpp"
+#include "network/flight_demand.hpp"
+#include "planning/plan_file.hpp"
+#include "planning/planning_inputs.hpp"
 #include "plugin/host_log.hpp"
 
 namespace vertisim::app {
@@ -97,6 +100,16 @@ class SinkFanOut final : public network::RecordSink {
   std::vector<plugin::PluginInstance<sdk::OutputSink>>& sinks_;
 };
 
+config::PluginChoice default_planner() {
+  config::PluginChoice c;
+  c.kind = sdk::PluginKind::planner;
+  c.name = "planner.fleet_milp";
+  c.params = sdk::ParamNode::make_map();
+  c.params_path = "plugins.planner.params";
+  c.instance = "plugins.planner";
+  return c;
+}
+
 }  // namespace
 
 flight::ProfileSpec read_profile(const sdk::ParamNode& node) {
@@ -141,8 +154,8 @@ std::vector<sdk::PassengerRequest> generate_passengers(const config::Scenario& s
   return passengers;
 }
 
-ScenarioPlugins load_plugins(const plugin::PluginCatalog& catalog,
-                             const config::Scenario& scenario) {
+ScenarioPlugins load_plugins(const plugin::PluginCatalog& catalog, const config::Scenario& scenario,
+                             bool with_planner) {
   ScenarioPlugins p;
   const sdk::ScenarioInfo info = scenario.info();
   p.wind = create<sdk::WindModel>(catalog, scenario, info, scenario.wind, p.loggers);
@@ -150,13 +163,83 @@ ScenarioPlugins load_plugins(const plugin::PluginCatalog& catalog,
   p.charger = create<sdk::ChargerModel>(catalog, scenario, info, scenario.charger, p.loggers);
   p.demand = create<sdk::DemandModel>(catalog, scenario, info, scenario.demand, p.loggers);
   p.dispatch = create<sdk::DispatchPolicy>(catalog, scenario, info, scenario.dispatch, p.loggers);
+  const bool needs_plan =
+      p.dispatch.call("needs_plan", [](const sdk::DispatchPolicy& d) { return d.needs_plan(); });
   if (scenario.planner) {
     p.planner = create<sdk::FleetPlanner>(catalog, scenario, info, *scenario.planner, p.loggers);
+  } else if (with_planner || (needs_plan && scenario.planning.plan_dir.empty())) {
+    p.planner = create<sdk::FleetPlanner>(catalog, scenario, info, default_planner(), p.loggers);
   }
   for (const auto& o : scenario.outputs)
     p.outputs.push_back(create<sdk::OutputSink>(catalog, scenario, info, o, p.loggers));
   read_profile(scenario.flight_profile);  // checked with the plugins, so `validate` reports it too
   return p;
+}
+
+sdk::PlanningInputs planning_inputs(const config::Scenario& scenario, ScenarioPlugins& plugins,
+                                    const std::vector<sdk::PassengerRequest>& passengers) {
+  planning::PlanningGrid grid;
+  grid.step_s = scenario.planning.step_s;
+  grid.steps = static_cast<int>(std::round(scenario.horizon_s / grid.step_s));
+  grid.soc_levels = scenario.planning.soc_levels;
+  // On the ground around each flight: boarding and taxi out, taxi in and deboarding.
+  grid.before_flight_s = scenario.operations.boarding_s + scenario.operations.taxi_out_s;
+  grid.after_flight_s = scenario.operations.taxi_in_s + scenario.operations.deboarding_s;
+
+  const sdk::AircraftSpec spec =
+      plugins.aircraft.call("spec", [](const sdk::AircraftModel& a) { return a.spec(); });
+  std::vector<int> demand = network::aggregate_flight_demand(
+      passengers, static_cast<int>(scenario.network.vertiports.size()), grid.steps, grid.step_s,
+      spec.seats, scenario.planning.max_wait_s);
+  network::EngineFlights engine(scenario.network, read_profile(scenario.flight_profile),
+                                *plugins.wind, *plugins.aircraft,
+                                plugins.wind.name() + " or " + plugins.aircraft.name());
+  auto flights = [&](int o, int d, int seats, double departure_s) {
+    return engine.leg(o, d, seats, departure_s).estimate();
+  };
+  return plugins.charger.call("time_to_charge_s", [&](const sdk::ChargerModel& charger) {
+    return planning::build_planning_inputs(grid, scenario.network, spec, flights, charger,
+                                           std::move(demand));
+  });
+}
+
+sdk::RunPlan obtain_plan(const config::Scenario& scenario, ScenarioPlugins& plugins,
+                         const sdk::PlanningInputs& inputs) {
+  std::vector<std::string> ids;
+  for (const auto& v : scenario.network.vertiports) ids.push_back(v.id);
+  if (!scenario.planning.plan_dir.empty()) {
+    const fs::path file = scenario.planning.plan_dir / "plan.json";
+    if (!fs::exists(file)) {
+      throw sdk::ParamError(
+          scenario.planning.plan_mark, "planning.plan",
+          "no plan.json in '" + scenario.planning.plan_dir.string() + "'",
+          "write one with `vertisim plan SCENARIO -o " + scenario.planning.plan_dir.string() + "`");
+    }
+    sdk::RunPlan run = planning::read_plan_json(file, ids);
+    const auto mismatch = planning::plan_mismatch(run.inputs, inputs, ids);
+    if (!mismatch.empty()) {
+      throw sdk::ParamError(scenario.planning.plan_mark, "planning.plan",
+                            "the plan in '" + file.string() +
+                                "' was made for other planning inputs: " + mismatch.front(),
+                            "solve it again with `vertisim plan` for this scenario");
+    }
+    spdlog::info("plan read from {}: fleet {}", file.string(), run.plan.fleet_size);
+    return run;
+  }
+  if (!plugins.planner) throw std::logic_error("obtain_plan: no planner plugin loaded");
+  sdk::RunPlan run;
+  run.inputs = inputs;
+  run.plan = plugins.planner.call("plan", [&](sdk::FleetPlanner& p) { return p.plan(inputs); });
+  const sdk::Plan& plan = run.plan;
+  if (plan.status != sdk::PlanStatus::optimal && plan.status != sdk::PlanStatus::feasible) {
+    throw std::runtime_error("the planner '" + plugins.planner.name() + "' found no plan (" +
+                             sdk::to_string(plan.status) + ")" +
+                             (plan.message.empty() ? "" : ": " + plan.message));
+  }
+  spdlog::info("plan: {}, fleet {}, objective {:.6f}, bound {:.6f}, {:.2f} s",
+               sdk::to_string(plan.status), plan.fleet_size, plan.objective, plan.best_bound,
+               plan.solve_s);
+  return run;
 }
 
 RunReport run_scenario(const config::Scenario& scenario, ScenarioPlugins& plugins,
@@ -181,6 +264,20 @@ RunReport run_scenario(const config::Scenario& scenario, ScenarioPlugins& plugin
   inputs.airspace.capacity = scenario.airspace.waypoint_capacity;
   inputs.passengers = generate_passengers(scenario, plugins);
   report.passengers = inputs.passengers.size();
+  if (plugins.dispatch.call("needs_plan",
+                            [](const sdk::DispatchPolicy& d) { return d.needs_plan(); })) {
+    // The plan sizes and places the fleet: its state at step 0, each aircraft at its level.
+    auto plan = std::make_shared<const sdk::RunPlan>(
+        obtain_plan(scenario, plugins, planning_inputs(scenario, plugins, inputs.passengers)));
+    for (const planning::StartingAircraft& a : planning::fleet_at_start(*plan))
+      inputs.fleet.aircraft.push_back({a.vertiport, plan->inputs.soc_of_level(a.soc_level)});
+    spdlog::info("fleet of {} aircraft from the plan (scenario fleet.size {} not used)",
+                 inputs.fleet.aircraft.size(), scenario.fleet.size);
+    inputs.plan = plan;
+    report.plan = plan;
+  }
+  report.fleet = inputs.fleet.aircraft.empty() ? scenario.fleet.size
+                                               : static_cast<int>(inputs.fleet.aircraft.size());
 
   if (outputs) {
     std::error_code ec;
@@ -212,6 +309,9 @@ RunReport run_scenario(const config::Scenario& scenario, ScenarioPlugins& plugin
     report.audit = std::move(result.audit);
     report.events = result.events;
     report.summary.metrics.push_back({"simulation.wall_s", report.simulate_wall_s, "s"});
+    for (sdk::Metric& m :
+         plugins.dispatch.call("metrics", [](const sdk::DispatchPolicy& d) { return d.metrics(); }))
+      report.summary.metrics.push_back(std::move(m));
     if (!report.audit.passed) {
       std::string all;
       for (const auto& f : report.audit.failures) all += "\n  " + f;

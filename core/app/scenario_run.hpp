@@ -51,8 +51,10 @@ struct ScenarioPlugins {
 
 // Creates and configures every plugin the scenario names; throws sdk::ParamError or
 // plugin::PluginError on the first problem.
-ScenarioPlugins load_plugins(const plugin::PluginCatalog& catalog,
-                             const config::Scenario& scenario);
+// The planner is created when the scenario names one, when `with_planner`, or when the dispatch
+// policy needs a plan and `planning.plan` gives none (then planner.fleet_milp by default).
+ScenarioPlugins load_plugins(const plugin::PluginCatalog& catalog, const config::Scenario& scenario,
+                             bool with_planner = false);
 
 // The flight profile of a scenario's `flight_profile:` subtree (unknown keys rejected).
 flight::ProfileSpec read_profile(const sdk::ParamNode& node);
@@ -64,6 +66,16 @@ void apply_layouts(const config::Scenario& scenario, network::DayInputs& inputs)
 // The day's passengers from the demand plugin, checked (valid vertiports, sorted, in the horizon).
 std::vector<sdk::PassengerRequest> generate_passengers(const config::Scenario& scenario,
                                                        ScenarioPlugins& plugins);
+
+// The fleet planner's inputs for the scenario's `planning` grid and the given passengers (f from
+// the flight-demand aggregation, τ and κ from the flight engine, γ from the charger plugin).
+sdk::PlanningInputs planning_inputs(const config::Scenario& scenario, ScenarioPlugins& plugins,
+                                    const std::vector<sdk::PassengerRequest>& passengers);
+
+// The plan a plan-driven run flies: read from `planning.plan` (checked against `inputs`) or
+// solved by the planner plugin. Throws when the planner finds no schedule.
+sdk::RunPlan obtain_plan(const config::Scenario& scenario, ScenarioPlugins& plugins,
+                         const sdk::PlanningInputs& inputs);
 
 struct RunOptions {
   std::optional<std::filesystem::path> output_dir;  // overrides outputs.dir
@@ -78,6 +90,8 @@ struct RunReport {
   double simulate_wall_s = 0.0;  // the day's simulation alone
   std::filesystem::path output_dir;
   std::vector<std::filesystem::path> written;  // files present in output_dir after the run
+  std::shared_ptr<const sdk::RunPlan> plan;    // the plan flown, when the policy asked for one
+  int fleet = 0;                               // aircraft simulated
 };
 
 // Runs the scenario. Outputs are published only when the run and its audit succeed; on any

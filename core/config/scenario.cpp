@@ -354,6 +354,29 @@ void read_airspace(const Params& root, Scenario& s) {
       static_cast<int>(airspace->integer("waypoint_capacity", 1, {1.0, 1e6}));
 }
 
+void read_planning(const Params& root, const fs::path& base_dir, Scenario& s) {
+  const auto planning = root.optional_child("planning");
+  if (!planning) return;
+  accept_keys(*planning, {"step", "soc_levels", "max_wait", "plan"});
+  s.planning.step_s = planning->quantity("step", "5 min", {1.0, kInf});
+  const double steps = s.horizon_s / s.planning.step_s;
+  if (std::abs(steps - std::round(steps)) > 1e-9) {
+    planning->fail("step",
+                   "the horizon (" + std::to_string(s.horizon_s) +
+                       " s) is not a whole number of steps of " +
+                       std::to_string(s.planning.step_s) + " s",
+                   "choose a step that divides the horizon, e.g. 5 min for 24 h");
+  }
+  s.planning.soc_levels = static_cast<int>(planning->integer("soc_levels", 32, {1.0, 1000.0}));
+  s.planning.max_wait_s = planning->quantity("max_wait", "5 min", {0.0, kInf});
+  const std::string plan = planning->string("plan", "");
+  if (!plan.empty()) {
+    const fs::path p(plan);
+    s.planning.plan_dir = (p.is_absolute() ? p : base_dir / p).lexically_normal();
+    if (const ParamNode* node = planning->node().find("plan")) s.planning.plan_mark = node->mark;
+  }
+}
+
 void read_outputs(const Params& root, Scenario& s) {
   const std::string default_dir = "out/" + s.name;
   const auto outputs = root.optional_child("outputs");
@@ -387,7 +410,7 @@ Scenario parse(ParamNode document, const std::string& file_label, const fs::path
   }
   const Params root(doc, "");
   accept_keys(root, {"name", "description", "seed", "start", "horizon", "network", "fleet",
-                     "operations", "airspace", "flight_profile", "plugins", "outputs"});
+                     "operations", "airspace", "planning", "flight_profile", "plugins", "outputs"});
 
   s.name = root.require_string("name");
   if (!is_word(s.name, "_.-") || s.name == "." || s.name == "..") {
@@ -413,6 +436,7 @@ Scenario parse(ParamNode document, const std::string& file_label, const fs::path
   read_plugins(root.child("plugins"), base_dir, file_label, s);
   read_operations(root, s);
   read_airspace(root, s);
+  read_planning(root, base_dir, s);
   read_outputs(root, s);
   // The flight engine reads (and checks) this subtree itself, like a plugin's params.
   if (const ParamNode* profile = doc.find("flight_profile");

@@ -43,6 +43,14 @@
 //   airspace:                    optional
 //     separation: true           one-way routes with capacity-limited waypoint segments
 //     waypoint_capacity: 1       aircraft per segment (waypoints: flight_profile.waypoint_spacing)
+//   planning:                    optional: the fleet planner's grid (`vertisim plan`, and runs
+//                                whose dispatch policy asks for a plan, e.g. dispatch.optimized)
+//     step: 5 min                time step, a whole fraction of the horizon
+//     soc_levels: 32             SoC levels above the reserve (integer >= 1)
+//     max_wait: 5 min            the first passenger of a flight waits at most this long
+//     plan: out/plan             optional: a folder written by `vertisim plan` (its plan.json),
+//                                relative to the scenario file's folder; the run flies that plan
+//                                instead of solving one
 //   flight_profile: {...}        optional: the seven-phase profile (docs/flight-model.md); read
 //                                by the flight engine, which rejects unknown keys
 //   plugins:                     required
@@ -114,6 +122,14 @@ struct AirspaceOptions {
   int waypoint_capacity = 1;
 };
 
+struct PlanningSpec {
+  double step_s = 300.0;
+  int soc_levels = 32;
+  double max_wait_s = 300.0;
+  std::filesystem::path plan_dir;  // absolute; empty: solve at the start of the run
+  sdk::SourceMark plan_mark;
+};
+
 struct Scenario {
   std::string name, description;
   std::uint64_t seed = 1;
@@ -127,6 +143,7 @@ struct Scenario {
   OperationsSpec operations;
   std::vector<VertiportOperations> vertiport_operations;  // parallel to network.vertiports
   AirspaceOptions airspace;
+  PlanningSpec planning;
   sdk::ParamNode flight_profile;  // the `flight_profile:` subtree (an empty map if absent)
   std::vector<PluginChoice> outputs;
   std::filesystem::path output_dir;   // as written (relative to the working directory)

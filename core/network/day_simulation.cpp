@@ -81,27 +81,40 @@ DaySimulation::DaySimulation(DayInputs inputs, sdk::DispatchPolicy& dispatch,
                              inputs_.operations.arrivals_first);
   }
   queues_.resize(n * n);
-  int id = 0;
-  for (std::size_t v = 0; v < inputs_.fleet.aircraft_per_vertiport.size(); ++v) {
-    const int count = inputs_.fleet.aircraft_per_vertiport[v];
-    if (count < 0) throw std::invalid_argument("DaySimulation: negative aircraft count");
-    if (count > vertiports_[v].free_pads()) {
-      throw std::invalid_argument(
-          "DaySimulation: " + std::to_string(count) + " aircraft placed at vertiport " +
-          port_id(static_cast<int>(v)) + ", which has " +
-          std::to_string(inputs_.network.vertiports[v].parking_pads) + " parking pads");
-    }
-    for (int k = 0; k < count; ++k) {
-      AircraftAgent a;
-      a.id = id++;
-      a.vertiport = static_cast<int>(v);
-      a.soc = inputs_.fleet.initial_soc;
-      a.pad_at = a.vertiport;
-      vertiports_[v].pads->request([] {});  // granted at once: parked at the start
-      aircraft_.push_back(std::move(a));
+  std::vector<FleetPlacement::Aircraft> fleet = inputs_.fleet.aircraft;
+  if (fleet.empty()) {
+    for (std::size_t v = 0; v < inputs_.fleet.aircraft_per_vertiport.size(); ++v) {
+      const int count = inputs_.fleet.aircraft_per_vertiport[v];
+      if (count < 0) throw std::invalid_argument("DaySimulation: negative aircraft count");
+      for (int k = 0; k < count; ++k)
+        fleet.push_back({static_cast<int>(v), inputs_.fleet.initial_soc});
     }
   }
-  min_soc_seen_ = aircraft_.empty() ? 1.0 : inputs_.fleet.initial_soc;
+  std::vector<int> placed(n, 0);
+  min_soc_seen_ = 1.0;
+  for (const FleetPlacement::Aircraft& f : fleet) {
+    if (f.vertiport < 0 || static_cast<std::size_t>(f.vertiport) >= n)
+      throw std::invalid_argument("DaySimulation: aircraft placed at an unknown vertiport");
+    if (!(f.soc >= 0.0 && f.soc <= 1.0))
+      throw std::invalid_argument("DaySimulation: initial SoC must lie in [0, 1]");
+    const auto v = static_cast<std::size_t>(f.vertiport);
+    if (++placed[v] > inputs_.network.vertiports[v].parking_pads) {
+      std::size_t count = 0;
+      for (const auto& g : fleet) count += g.vertiport == f.vertiport ? 1 : 0;
+      throw std::invalid_argument(
+          "DaySimulation: " + std::to_string(count) + " aircraft placed at vertiport " +
+          port_id(f.vertiport) + ", which has " +
+          std::to_string(inputs_.network.vertiports[v].parking_pads) + " parking pads");
+    }
+    AircraftAgent a;
+    a.id = static_cast<int>(aircraft_.size());
+    a.vertiport = f.vertiport;
+    a.soc = f.soc;
+    a.pad_at = a.vertiport;
+    vertiports_[v].pads->request([] {});  // granted at once: parked at the start
+    aircraft_.push_back(std::move(a));
+    min_soc_seen_ = std::min(min_soc_seen_, f.soc);
+  }
   passengers_.reserve(inputs_.passengers.size());
   for (const auto& r : inputs_.passengers) passengers_.push_back(PassengerAgent{r});
 }

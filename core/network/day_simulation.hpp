@@ -63,6 +63,13 @@ struct OperationsSpec {
 struct FleetPlacement {
   std::vector<int> aircraft_per_vertiport;  // index = vertiport
   double initial_soc = 1.0;
+  // When not empty: one (vertiport, SoC) per aircraft, in id order, replacing the two above
+  // (a plan's starting state).
+  struct Aircraft {
+    int vertiport = 0;
+    double soc = 1.0;
+  };
+  std::vector<Aircraft> aircraft;
 };
 
 // Receives the rows of the run's tables (see DaySimulation::tables()). May be null: then no
@@ -96,6 +103,8 @@ struct DayInputs {
   VertiportLayout layout;
   std::vector<VertiportLayout> layouts;
   AirspaceSpec airspace;
+  // The fleet plan offered to the policy through NetworkView::plan() (may be null).
+  std::shared_ptr<const sdk::RunPlan> plan;
 };
 
 class DaySimulationTestPeer;  // tests only: breaks invariants to show the audit catches them
@@ -140,6 +149,7 @@ class DaySimulation final : private sdk::NetworkView, private sdk::CommandSink {
   int free_chargers(int vertiport) const override;
   double charge_time_s(double soc_from, double soc_to) const override;
   const std::vector<sdk::PassengerRequest>& demand() const override { return inputs_.passengers; }
+  const sdk::RunPlan* plan() const override { return inputs_.plan.get(); }
 
   // CommandSink
   sdk::CommandResult fly(const sdk::FlyCommand& command) override;

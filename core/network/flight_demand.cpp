@@ -92,8 +92,11 @@ std::vector<int> aggregate_flight_demand(const std::vector<sdk::PassengerRequest
   std::vector<int> demand(n * n * static_cast<std::size_t>(steps), 0);
   for (auto& f : flights) {
     for (int& m : f.members) m = original[static_cast<std::size_t>(m)];
-    auto t = static_cast<long long>(std::floor(f.formed_s / step_s));
-    if (t >= steps) t = steps - 1;
+    // The first step that starts at or after the flight is formed: the plan boards at the
+    // start of a step, and every passenger of the flight is there by then. A flight formed in
+    // the last step goes to step 0 of the periodic day (the next day's first departures).
+    auto t = static_cast<long long>(std::ceil(f.formed_s / step_s - 1e-9));
+    if (t >= steps) t %= steps;
     ++demand[(static_cast<std::size_t>(f.origin) * n + static_cast<std::size_t>(f.destination)) *
                  static_cast<std::size_t>(steps) +
              static_cast<std::size_t>(t)];

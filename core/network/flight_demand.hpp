@@ -36,18 +36,20 @@ std::vector<FormedFlight> form_flights(const std::vector<sdk::PassengerRequest>&
                                        int vertiports, int seats, double max_wait_s,
                                        int* skipped = nullptr);
 
-// f_ij^t: number of flights formed in step t = floor(formed_s / step_s), flattened as
-// (i * vertiports + j) * steps + t (sdk::PlanningInputs::index). Requests arriving outside
-// [0, steps * step_s) are ignored; a flight that would form after the end of the last step (its
-// passengers arrived near the end of the day) counts in the last step, so every passenger of the
-// day is flown within the day. Throws std::invalid_argument for vertiports < 1, steps < 1,
+// f_ij^t: number of flights that can board at the start of step t, i.e. formed in
+// ((t - 1) · step_s, t · step_s] (t = ceil(formed_s / step_s)), flattened as
+// (i * vertiports + j) * steps + t (sdk::PlanningInputs::index). Rounding up keeps the plan
+// honest: a planned departure never leaves before its passengers are there. A flight formed
+// after the start of the last step counts in step 0 of the periodic day (the next day's first
+// departures carry it). Requests arriving outside [0, steps * step_s) are ignored. Throws
+// std::invalid_argument for vertiports < 1, steps < 1,
 // step_s <= 0 and the form_flights() errors.
 std::vector<int> aggregate_flight_demand(const std::vector<sdk::PassengerRequest>& requests,
                                          int vertiports, int steps, double step_s, int seats,
                                          double max_wait_s);
 
 // The same, also returning the formed flights counted (members index `requests`; formed_s is the
-// real formation time, also for the flights counted in the last step).
+// real formation time, also for the flights counted in step 0 of the next day).
 std::vector<int> aggregate_flight_demand(const std::vector<sdk::PassengerRequest>& requests,
                                          int vertiports, int steps, double step_s, int seats,
                                          double max_wait_s, std::vector<FormedFlight>& flights);

@@ -280,11 +280,11 @@ TEST(ScenarioErrors, UnknownTopLevelKey) {
   EXPECT_EQ(error_in(replace(kValid, "name: monterey-80mi", "nmae: monterey-80mi")),
             "s.yaml:1:1: nmae: unknown key 'nmae'; did you mean 'name'? (known keys: airspace, "
             "description, fleet, flight_profile, horizon, name, network, operations, outputs, "
-            "plugins, seed, start)");
+            "planning, plugins, seed, start)");
   EXPECT_EQ(error_in(kValid + "sead: 3\n"),
             "s.yaml:35:1: sead: unknown key 'sead'; did you mean 'seed'? (known keys: "
             "airspace, description, fleet, flight_profile, horizon, name, network, operations, "
-            "outputs, plugins, seed, start)");
+            "outputs, planning, plugins, seed, start)");
 }
 
 TEST(Scenario, VertiportGroundTimesAndLayoutAreKeptPerVertiport) {

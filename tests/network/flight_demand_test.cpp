@@ -65,11 +65,12 @@ TEST(FlightDemand, SkipsBadRequestsAndRejectsBadArguments) {
 }
 
 TEST(FlightDemand, AggregatesFlightsPerPairAndStep) {
-  // Steps of 300 s over one hour (12 steps).
-  auto r = at({0, 10, 20, 30,                // full at 30 -> step 0
-               600,                          // alone: 900 -> step 3
-               3500});                       // alone: 3800, after the day -> last step (11)
-  const auto back = at({1000, 1100}, 1, 0);  // 1300 -> step 4
+  // Steps of 300 s over one hour (12 steps); a flight counts in the first step that starts at
+  // or after it forms.
+  auto r = at({0, 10, 20, 30,                // full at 30 -> boards at 300: step 1
+               600,                          // alone: 900 -> exactly step 3
+               3500});                       // alone: 3800, after the day -> next day's step 1
+  const auto back = at({1000, 1100}, 1, 0);  // 1300 -> step 5
   r.insert(r.end(), back.begin(), back.end());
   r.push_back({-5, 0, 1});    // before the day: ignored
   r.push_back({3600, 0, 1});  // after the day: ignored
@@ -79,15 +80,17 @@ TEST(FlightDemand, AggregatesFlightsPerPairAndStep) {
   sdk::PlanningInputs idx;
   idx.vertiports = 2;
   idx.steps = 12;
-  EXPECT_EQ(f[idx.index(0, 1, 0)], 1);
+  EXPECT_EQ(f[idx.index(0, 1, 0)], 0);
+  EXPECT_EQ(f[idx.index(0, 1, 1)], 2);
   EXPECT_EQ(f[idx.index(0, 1, 3)], 1);
-  EXPECT_EQ(f[idx.index(0, 1, 11)], 1);
-  EXPECT_EQ(f[idx.index(1, 0, 4)], 1);
+  EXPECT_EQ(f[idx.index(0, 1, 11)], 0);
+  EXPECT_EQ(f[idx.index(1, 0, 4)], 0);
+  EXPECT_EQ(f[idx.index(1, 0, 5)], 1);
   int total = 0;
   for (int x : f) total += x;
   EXPECT_EQ(total, 4);
   ASSERT_EQ(flights.size(), 4u);
-  EXPECT_DOUBLE_EQ(flights.back().formed_s, 3800.0);         // the real time, counted in step 11
+  EXPECT_DOUBLE_EQ(flights.back().formed_s, 3800.0);         // the real time
   EXPECT_EQ(flights.back().members, (std::vector<int>{5}));  // index into the request list
   EXPECT_EQ(f, aggregate_flight_demand(r, 2, 12, 300, 4, 300));
 }

@@ -12,7 +12,9 @@
 
 namespace vertisim::sdk {
 
-inline constexpr std::uint32_t kAbiVersion = 1;
+// 2: NetworkView::plan(), DispatchPolicy::needs_plan() and metrics(),
+// PlanningInputs::charge_steps().
+inline constexpr std::uint32_t kAbiVersion = 2;
 inline constexpr const char* kManifestSymbol = "vertisim_plugin_manifest";
 
 // The families of plugins a scenario composes.

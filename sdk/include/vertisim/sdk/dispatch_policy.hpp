@@ -12,7 +12,9 @@
 
 #include "vertisim/sdk/aircraft_model.hpp"
 #include "vertisim/sdk/demand_model.hpp"
+#include "vertisim/sdk/fleet_planner.hpp"
 #include "vertisim/sdk/network.hpp"
+#include "vertisim/sdk/output_sink.hpp"
 #include "vertisim/sdk/plugin.hpp"
 
 namespace vertisim::sdk {
@@ -77,6 +79,9 @@ class NetworkView {
   virtual double charge_time_s(double soc_from, double soc_to) const = 0;
   // The whole day's passenger requests, as an offline planner would know them.
   virtual const std::vector<PassengerRequest>& demand() const = 0;
+  // The fleet plan of this run when the policy asked for one (DispatchPolicy::needs_plan()),
+  // else null. The host placed the fleet as the plan's state at step 0.
+  virtual const RunPlan* plan() const { return nullptr; }
 };
 
 // Fly `aircraft` from where it is to `destination`, boarding up to `max_passengers` of those
@@ -129,6 +134,11 @@ class VERTISIM_SDK_EXPORT DispatchPolicy : public Plugin {
   static constexpr PluginKind kind = PluginKind::dispatch;
   virtual void on_event(const NetworkEvent& event, const NetworkView& view,
                         CommandSink& commands) = 0;
+  // True: the host solves (or loads) a fleet plan before the run, sizes and places the fleet
+  // by it and offers it through NetworkView::plan().
+  virtual bool needs_plan() const { return false; }
+  // The policy's own figures, appended to the run summary after the run ("plan.delay_s.p95").
+  virtual std::vector<Metric> metrics() const { return {}; }
 };
 
 }  // namespace vertisim::sdk

@@ -33,6 +33,12 @@ struct PlanningInputs {
   std::vector<double> charge_time_s;
   std::vector<int> chargers;  // per vertiport; a negative value means no limit
 
+  // SoC of level k, as a fraction of capacity.
+  double soc_of_level(int k) const { return reserve_soc + k * level_soc; }
+  // Steps a charge session from level x to level y > x occupies:
+  // max(1, ceil(Σ_{k=x+1..y} γ_k / step_s)); -1 when a γ_k on the way is not finite.
+  int charge_steps(int from_level, int to_level) const;
+
   std::size_t index(int i, int j, int t) const {
     return (static_cast<std::size_t>(i) * static_cast<std::size_t>(vertiports) +
             static_cast<std::size_t>(j)) *
@@ -92,6 +98,13 @@ struct Plan {
   std::int64_t rows = 0;
   std::int64_t columns = 0;
   std::int64_t integer_columns = 0;
+};
+
+// A plan together with the grid it was made on: what a plan-driven dispatch policy reads
+// (NetworkView::plan()). Step t starts at t * inputs.step_s seconds after the scenario start.
+struct RunPlan {
+  PlanningInputs inputs;
+  Plan plan;
 };
 
 class VERTISIM_SDK_EXPORT FleetPlanner : public Plugin {

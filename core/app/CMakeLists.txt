@@ -1,5 +1,5 @@
 # The `vertisim` command line and the run pipeline behind it.
-add_library(vertisim_app STATIC commands.cpp flight_commands.cpp plan_commands.cpp progress.cpp scenario_run.cpp)
+add_library(vertisim_app STATIC commands.cpp compare_command.cpp flight_commands.cpp plan_commands.cpp progress.cpp scenario_run.cpp)
 target_include_directories(vertisim_app PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(vertisim_app PUBLIC vertisim_config vertisim_plugin vertisim_network vertisim_planning vertisim_flight vertisim_geo vertisim_kernel
   spdlog::spdlog)

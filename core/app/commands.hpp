@@ -80,3 +80,29 @@ int plan_command(const GlobalOptions& global, const ScenarioOptions& scenario,
                  const PlanOptions& options);
 
 }  // namespace vertisim::app
+
+namespace vertisim::app {
+
+// One column of `vertisim compare`: a name and the overrides ("key.path=value") that make the
+// variant from the base scenario.
+struct Variant {
+  std::string name;
+  std::vector<std::string> overrides;
+};
+
+// Parses "NAME: key=value; key=value" (the name [A-Za-z0-9_.-]+; at least one assignment).
+// Throws sdk::ParamError naming the --variant option.
+Variant parse_variant(const std::string& text);
+
+struct CompareOptions {
+  std::vector<Variant> variants;  // empty: heuristic (dispatch.on_demand) vs optimized
+  std::filesystem::path output;   // the table as CSV; default <outputs.dir>/compare.csv
+  bool variant_outputs = false;   // also write each variant's run outputs to <dir>/<variant>/
+};
+
+// Runs the scenario once per variant (same seed and demand) and prints a side-by-side table of
+// fleet, flights, repositioning, energy, passenger wait and plan adherence; writes it as CSV.
+int compare_command(const GlobalOptions& global, const ScenarioOptions& scenario,
+                    const CompareOptions& options);
+
+}  // namespace vertisim::app

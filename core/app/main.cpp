@@ -122,6 +122,19 @@ int main(int argc, char** argv) {
                    "Solve these planning inputs (JSON of plan-inputs, maybe hand-edited) instead "
                    "of the scenario's own");
 
+  CLI::App* compare = cli.add_subcommand(
+      "compare", "Run a scenario under several variants and print them side by side");
+  add_scenario_options(compare);
+  CompareOptions compare_options;
+  std::vector<std::string> variant_texts;
+  compare->add_option("--variant", variant_texts,
+                      "NAME: key.path=value; key.path=value (repeatable; default: on_demand vs "
+                      "optimized dispatch)");
+  compare->add_option("-o,--output", compare_options.output,
+                      "CSV file of the table (default: <outputs.dir>/compare.csv)");
+  compare->add_flag("--variant-outputs", compare_options.variant_outputs,
+                    "Also write each variant's outputs to <outputs.dir>/compare/<variant>/");
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -147,6 +160,11 @@ int main(int argc, char** argv) {
     if (*table) return flight_table_command(global, scenario, table_options);
     if (*plan_inputs) return plan_inputs_command(global, scenario, plan_options);
     if (*plan) return plan_command(global, scenario, plan_options);
+    if (*compare) {
+      for (const auto& text : variant_texts)
+        compare_options.variants.push_back(parse_variant(text));
+      return compare_command(global, scenario, compare_options);
+    }
   } catch (const vertisim::sdk::ParamError& e) {
     return fail(2, e.what());
   } catch (const std::exception& e) {

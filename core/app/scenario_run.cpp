@@ -269,7 +269,7 @@ RunReport run_scenario(const config::Scenario& scenario, ScenarioPlugins& plugin
     // The plan sizes and places the fleet: its state at step 0, each aircraft at its level.
     auto plan = std::make_shared<const sdk::RunPlan>(
         obtain_plan(scenario, plugins, planning_inputs(scenario, plugins, inputs.passengers)));
-    for (const planning::StartingAircraft& a : planning::fleet_at_start(*plan))
+    for (const sdk::StartingAircraft& a : sdk::fleet_at_start(*plan))
       inputs.fleet.aircraft.push_back({a.vertiport, plan->inputs.soc_of_level(a.soc_level)});
     spdlog::info("fleet of {} aircraft from the plan (scenario fleet.size {} not used)",
                  inputs.fleet.aircraft.size(), scenario.fleet.size);
@@ -309,9 +309,6 @@ RunReport run_scenario(const config::Scenario& scenario, ScenarioPlugins& plugin
     report.audit = std::move(result.audit);
     report.events = result.events;
     report.summary.metrics.push_back({"simulation.wall_s", report.simulate_wall_s, "s"});
-    for (sdk::Metric& m :
-         plugins.dispatch.call("metrics", [](const sdk::DispatchPolicy& d) { return d.metrics(); }))
-      report.summary.metrics.push_back(std::move(m));
     if (!report.audit.passed) {
       std::string all;
       for (const auto& f : report.audit.failures) all += "\n  " + f;

@@ -871,6 +871,10 @@ DayResult DaySimulation::run() {
   result.events = sim_.executed();
   result.audit = audit();
   result.summary = summarize();
+  // The policy's own figures (e.g. plan adherence) follow the simulation's.
+  plugin::guarded_call(dispatch_name_, "plugins.dispatch", "metrics", [&] {
+    for (sdk::Metric& m : dispatch_.metrics()) result.summary.metrics.push_back(std::move(m));
+  });
   return result;
 }
 

@@ -208,10 +208,10 @@ sdk::RunPlan read_plan_json(const std::filesystem::path& file,
     }
   }
   p.check_no_unknown_keys();
-  if (static_cast<int>(fleet_at_start(run).size()) != plan.fleet_size) {
+  if (static_cast<int>(sdk::fleet_at_start(run).size()) != plan.fleet_size) {
     p.fail("fleet_size", "is " + std::to_string(plan.fleet_size) +
                              ", but the plan's state at step 0 holds " +
-                             std::to_string(fleet_at_start(run).size()) + " aircraft");
+                             std::to_string(sdk::fleet_at_start(run).size()) + " aircraft");
   }
   return run;
 }
@@ -257,30 +257,6 @@ std::vector<std::string> plan_mismatch(const sdk::PlanningInputs& plan,
         }
       }
   return why;
-}
-
-std::vector<StartingAircraft> fleet_at_start(const sdk::RunPlan& run) {
-  const sdk::PlanningInputs& in = run.inputs;
-  const sdk::Plan& plan = run.plan;
-  std::vector<StartingAircraft> fleet;
-  const int levels = in.soc_levels + 1;
-  for (std::size_t q = 0; q < plan.initial_idle.size(); ++q)
-    for (int n = 0; n < plan.initial_idle[q]; ++n)
-      fleet.push_back({static_cast<int>(q) / levels, static_cast<int>(q) % levels, 0});
-  for (const auto& f : plan.flights) {
-    const std::size_t q = in.index(f.origin, f.destination, f.departure_step);
-    const int end = f.departure_step + in.flight_steps[q];
-    if (end < in.steps) continue;
-    const int level = std::max(0, f.soc_level - in.flight_levels[q]);
-    for (int n = 0; n < f.count; ++n) fleet.push_back({f.destination, level, end - in.steps});
-  }
-  for (const auto& c : plan.charges) {
-    const int d = in.charge_steps(c.from_level, c.to_level);
-    const int end = c.start_step + std::max(d, 1);
-    if (end < in.steps) continue;
-    for (int n = 0; n < c.count; ++n) fleet.push_back({c.vertiport, c.to_level, end - in.steps});
-  }
-  return fleet;
 }
 
 }  // namespace vertisim::planning

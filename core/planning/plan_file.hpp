@@ -36,15 +36,4 @@ std::vector<std::string> plan_mismatch(const sdk::PlanningInputs& plan,
                                        const sdk::PlanningInputs& scenario,
                                        const std::vector<std::string>& vertiport_ids);
 
-// The aircraft of a plan at the start of its day, one entry per aircraft: those idle at step 0
-// (Plan::initial_idle) and those whose flight or charge session crosses the end of the periodic
-// day, placed where and with the level at which that arc ends (the first simulated day begins
-// in the plan's steady state). Their count is the plan's fleet size.
-struct StartingAircraft {
-  int vertiport = 0;
-  int soc_level = 0;
-  int available_step = 0;  // 0 for idle aircraft, the arc's end step for the others
-};
-std::vector<StartingAircraft> fleet_at_start(const sdk::RunPlan& plan);
-
 }  // namespace vertisim::planning

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace vertisim::sdk {
 
@@ -16,6 +17,30 @@ int PlanningInputs::charge_steps(int from_level, int to_level) const {
   const double q = sum / step_s;
   // A relative epsilon so that 600 s on 300 s steps is 2 steps, not 3 after rounding noise.
   return std::max(1, static_cast<int>(std::ceil(q - 1e-9 * std::max(1.0, q))));
+}
+
+std::vector<StartingAircraft> fleet_at_start(const RunPlan& run) {
+  const PlanningInputs& in = run.inputs;
+  const Plan& plan = run.plan;
+  std::vector<StartingAircraft> fleet;
+  const int levels = in.soc_levels + 1;
+  for (std::size_t q = 0; q < plan.initial_idle.size(); ++q)
+    for (int n = 0; n < plan.initial_idle[q]; ++n)
+      fleet.push_back({static_cast<int>(q) / levels, static_cast<int>(q) % levels, 0});
+  for (const auto& f : plan.flights) {
+    const std::size_t q = in.index(f.origin, f.destination, f.departure_step);
+    const int end = f.departure_step + in.flight_steps[q];
+    if (end < in.steps) continue;
+    const int level = std::max(0, f.soc_level - in.flight_levels[q]);
+    for (int n = 0; n < f.count; ++n) fleet.push_back({f.destination, level, end - in.steps});
+  }
+  for (const auto& c : plan.charges) {
+    const int d = in.charge_steps(c.from_level, c.to_level);
+    const int end = c.start_step + std::max(d, 1);
+    if (end < in.steps) continue;
+    for (int n = 0; n < c.count; ++n) fleet.push_back({c.vertiport, c.to_level, end - in.steps});
+  }
+  return fleet;
 }
 
 }  // namespace vertisim::sdk

@@ -224,3 +224,99 @@ TEST(Cli, SetOverridesAScenarioValue) {
 }
 
 }  // namespace
+
+// ---- the optimizer-driven dispatch, end to end: plan, fly the plan, compare.
+
+// A coarse grid (10-min steps, 8 levels) keeps the MILP small enough for a test (about 2 s).
+const std::string kCoarsePlan = " --set 'planning.step=10 min' --set planning.soc_levels=8";
+const std::string kOptimized =
+    " --set plugins.dispatch.plugin=dispatch.optimized --set 'plugins.dispatch.params={}'";
+
+// The value printed after `name` in a run summary line ("  passengers.unserved   0").
+double summary_value(const std::string& output, const std::string& name) {
+  const auto at = output.find("  " + name + " ");
+  if (at == std::string::npos) return -1.0;
+  return std::stod(output.substr(at + name.size() + 2));
+}
+
+int plan_fleet(const std::string& plan_output) {
+  const std::string key = ": optimal, fleet ";
+  const auto at = plan_output.find(key);
+  return at == std::string::npos ? -1 : std::stoi(plan_output.substr(at + key.size()));
+}
+
+TEST(Cli, PlanWritesSchedulesAndARunFliesItWithZeroSpill) {
+  const TempFolder folder("plan-and-fly");
+  const std::string plan_dir = (folder.path() / "plan").string();
+  const Result plan = vertisim("plan " + kDefaultScenario + kCoarsePlan + " -o " + plan_dir);
+  ASSERT_EQ(plan.exit_code, 0) << plan.output;
+  EXPECT_NE(plan.output.find(": optimal, fleet "), std::string::npos) << plan.output;
+  for (const char* f :
+       {"flight_schedule.csv", "charge_schedule.csv", "plan.json", "plan_summary.json"})
+    EXPECT_TRUE(fs::exists(fs::path(plan_dir) / f)) << f;
+  const int fleet = plan_fleet(plan.output);
+  ASSERT_GT(fleet, 0);
+
+  // Flying the saved plan and solving it again at the start of the run give the same day.
+  const Result saved = vertisim("run " + kDefaultScenario + kCoarsePlan + kOptimized +
+                                " --set planning.plan=" + plan_dir + " --no-outputs");
+  ASSERT_EQ(saved.exit_code, 0) << saved.output;
+  const Result solved =
+      vertisim("run " + kDefaultScenario + kCoarsePlan + kOptimized + " --no-outputs");
+  ASSERT_EQ(solved.exit_code, 0) << solved.output;
+  for (const Result* r : {&saved, &solved}) {
+    EXPECT_EQ(summary_value(r->output, "fleet.size"), fleet) << r->output;
+    EXPECT_EQ(summary_value(r->output, "passengers.unserved"), 0.0) << r->output;
+    EXPECT_GT(summary_value(r->output, "passengers.delivered"), 900.0) << r->output;
+    EXPECT_EQ(summary_value(r->output, "plan.flights.pending_at_end"), 0.0) << r->output;
+    EXPECT_EQ(summary_value(r->output, "plan.flights.flown"),
+              summary_value(r->output, "plan.flights.planned"))
+        << r->output;
+  }
+  for (const char* m :
+       {"flights.flown", "energy.flight_kwh", "passengers.wait_s.mean", "plan.flight_delay_s.p95"})
+    EXPECT_EQ(summary_value(saved.output, m), summary_value(solved.output, m)) << m;
+}
+
+TEST(Cli, AStalePlanIsRefusedWithTheFirstDifference) {
+  const TempFolder folder("stale-plan");
+  const std::string plan_dir = (folder.path() / "plan").string();
+  ASSERT_EQ(vertisim("plan " + kDefaultScenario + kCoarsePlan + " -o " + plan_dir).exit_code, 0);
+  // Another seed: another day of passengers, so another flight demand.
+  const Result r = vertisim("run " + kDefaultScenario + kCoarsePlan + kOptimized +
+                            " --seed 99 --set planning.plan=" + plan_dir + " --no-outputs");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("planning.plan: the plan in"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("was made for other planning inputs: flight demand"), std::string::npos)
+      << r.output;
+  const Result missing = vertisim("run " + kDefaultScenario + kOptimized + " --set planning.plan=" +
+                                  (folder.path() / "nowhere").string() + " --no-outputs");
+  EXPECT_EQ(missing.exit_code, 2) << missing.output;
+  EXPECT_NE(missing.output.find("no plan.json in"), std::string::npos) << missing.output;
+}
+
+TEST(Cli, CompareTabulatesHeuristicAndOptimizedSideBySide) {
+  const TempFolder folder("compare");
+  const fs::path csv = folder.path() / "table.csv";
+  const Result r = vertisim("compare " + kDefaultScenario + kCoarsePlan + " -o " + csv.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* row : {"on_demand", "optimized", "fleet", "empty (repositioning) flights",
+                          "flight energy", "wait mean", "spill (unserved)", "delay vs plan p95"})
+    EXPECT_NE(r.output.find(row), std::string::npos) << row << "\n" << r.output;
+  const std::string table = read(csv);
+  EXPECT_EQ(table.rfind("metric,unit,on_demand,optimized\n", 0), 0u) << table;
+  EXPECT_NE(table.find("\nfleet.size,1,32,"), std::string::npos) << table;
+  EXPECT_NE(table.find("\npassengers.unserved,1,0,0\n"), std::string::npos) << table;
+  // The heuristic has no plan: its adherence cells are empty.
+  EXPECT_NE(table.find("\nplan.flights.planned,1,,"), std::string::npos) << table;
+}
+
+TEST(Cli, CompareRejectsAMalformedVariant) {
+  const Result r = vertisim("compare " + kDefaultScenario + " --variant 'no assignment here'");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--variant"), std::string::npos) << r.output;
+  const Result bad_key = vertisim("compare " + kDefaultScenario +
+                                  " --variant 'a: plugins.dispatch.plugn=x' --variant 'b: seed=3'");
+  EXPECT_EQ(bad_key.exit_code, 2) << bad_key.output;
+  EXPECT_NE(bad_key.output.find("plugn"), std::string::npos) << bad_key.output;
+}

@@ -3,7 +3,9 @@
 add_executable(network_test
   day_simulation_test.cpp
   flight_demand_test.cpp
-  on_demand_day_test.cpp)
+  on_demand_day_test.cpp
+  optimized_day_test.cpp)
 target_link_libraries(network_test PRIVATE vertisim_network vertisim_dispatch_on_demand_impl
-  vertisim_aircraft_lift_cruise_impl vertisim_wind_basic_impl GTest::gtest_main)
+  vertisim_dispatch_optimized_impl   vertisim_aircraft_lift_cruise_impl vertisim_wind_basic_impl GTest::gtest_main)
+target_include_directories(network_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/plugins)
 gtest_discover_tests(network_test TEST_PREFIX "network.")

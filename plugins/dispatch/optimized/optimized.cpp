@@ -69,6 +69,60 @@ void OptimizedDispatch::build_tasks(const sdk::RunPlan& run) {
   first_open_ = 0;
 }
 
+void OptimizedDispatch::assign_rotations(const sdk::RunPlan& run, const sdk::NetworkView& view) {
+  const sdk::PlanningInputs& in = run.inputs;
+  struct Token {
+    int vertiport, level, available_step;
+  };
+  // Tokens of the starting state, matched to the real aircraft by vertiport and level (the host
+  // places them in this order; the match makes no assumption about it).
+  const std::vector<sdk::StartingAircraft> start = sdk::fleet_at_start(run);
+  std::vector<Token> token(static_cast<std::size_t>(view.aircraft_count()), Token{-1, -1, 0});
+  std::vector<bool> taken(token.size(), false);
+  for (const sdk::StartingAircraft& s : start) {
+    int best = -1;
+    double best_gap = 0.0;
+    for (int id = 0; id < view.aircraft_count(); ++id) {
+      const sdk::AircraftStatus a = view.aircraft(id);
+      if (taken[static_cast<std::size_t>(id)] || a.vertiport != s.vertiport) continue;
+      const double gap = std::abs(a.soc - in.soc_of_level(s.soc_level));
+      if (best < 0 || gap < best_gap - kSocEps) best = id, best_gap = gap;
+    }
+    if (best < 0) continue;
+    taken[static_cast<std::size_t>(best)] = true;
+    token[static_cast<std::size_t>(best)] = {s.vertiport, s.soc_level, s.available_step};
+  }
+  // Walk the day: tasks are sorted by due time.
+  for (Task& t : tasks_) {
+    if (t.next_day) continue;
+    const int step = static_cast<int>(std::lround(t.due_s / in.step_s));
+    int best = -1;
+    for (std::size_t id = 0; id < token.size(); ++id) {
+      const Token& k = token[id];
+      if (k.vertiport != t.vertiport || k.available_step > step || k.level < t.level) continue;
+      if (best < 0 || k.level < token[static_cast<std::size_t>(best)].level)
+        best = static_cast<int>(id);
+    }
+    if (best < 0) {
+      ++unassigned_;
+      continue;
+    }
+    t.aircraft = best;
+    Token& k = token[static_cast<std::size_t>(best)];
+    if (t.flight) {
+      const std::size_t q = in.index(t.vertiport, t.destination, step);
+      k = {t.destination, std::max(0, k.level - in.flight_levels[q]), step + in.flight_steps[q]};
+    } else {
+      k = {t.vertiport, t.to_level, step + std::max(1, in.charge_steps(t.level, t.to_level))};
+    }
+  }
+  if (unassigned_ > 0 && log_.enabled(sdk::LogLevel::warn)) {
+    log_.warn(std::to_string(unassigned_) +
+              " planned tasks found no aircraft in the plan's own flow; they go to any eligible "
+              "aircraft");
+  }
+}
+
 void OptimizedDispatch::on_event(const sdk::NetworkEvent& event, const sdk::NetworkView& view,
                                  sdk::CommandSink& commands) {
   if (!started_) {
@@ -79,6 +133,7 @@ void OptimizedDispatch::on_event(const sdk::NetworkEvent& event, const sdk::Netw
           "plan support?)");
     }
     build_tasks(*plan);
+    assign_rotations(*plan, view);
     started_ = true;
     double last = -1.0;
     for (const Task& t : tasks_) {
@@ -124,46 +179,35 @@ void OptimizedDispatch::serve(const sdk::NetworkView& view, sdk::CommandSink& co
     Task& t = tasks_[q];
     if (t.done || t.skipped) continue;
     const double need = reserve_soc_ + t.level * level_soc_ - kSocEps;
-    if (t.flight) {
-      if (t.next_day && view.waiting_passengers(t.vertiport, t.destination) == 0) {
-        t.skipped = true;  // nobody carried over: the next day's flight is not needed
+    const double target = reserve_soc_ + t.to_level * level_soc_;
+    if (t.flight && t.next_day && view.waiting_passengers(t.vertiport, t.destination) == 0) {
+      t.skipped = true;  // nobody carried over: the next day's flight is not needed
+      continue;
+    }
+    // Its own aircraft when it is idle there; without a rotation, the best eligible one.
+    bool eligible = false;
+    for (Idle& a : idle) {
+      if (a.used || a.vertiport != t.vertiport) continue;
+      if (t.aircraft >= 0 ? a.id != t.aircraft : a.soc < need) continue;
+      eligible = true;
+      if (!t.flight && a.soc >= target - kSocEps) continue;  // holds the planned SoC already
+      const sdk::CommandResult r =
+          t.flight ? commands.fly({a.id, t.destination, seats}) : commands.charge({a.id, target});
+      if (!r) {
+        ++rejected_;
+        if (log_.enabled(sdk::LogLevel::debug)) {
+          log_.debug(std::string(t.flight ? "planned flight" : "planned charge") +
+                     " refused for aircraft " + std::to_string(a.id) + ": " + r.reason);
+        }
         continue;
       }
-      for (Idle& a : idle) {
-        if (a.used || a.vertiport != t.vertiport || a.soc < need) continue;
-        const sdk::CommandResult r = commands.fly({a.id, t.destination, seats});
-        if (!r) {
-          ++rejected_;
-          if (log_.enabled(sdk::LogLevel::debug))
-            log_.debug("planned flight refused for aircraft " + std::to_string(a.id) + ": " +
-                       r.reason);
-          continue;
-        }
-        a.used = true;
-        t.done = true;
-        t.commanded_s = now;
-        break;
-      }
-    } else {
-      const double target = reserve_soc_ + t.to_level * level_soc_;
-      bool eligible = false;
-      for (Idle& a : idle) {
-        if (a.used || a.vertiport != t.vertiport || a.soc < need) continue;
-        eligible = true;
-        if (a.soc >= target - kSocEps) continue;
-        const sdk::CommandResult r = commands.charge({a.id, target});
-        if (!r) {
-          ++rejected_;
-          continue;
-        }
-        a.used = true;
-        t.done = true;
-        t.commanded_s = now;
-        break;
-      }
-      // Every eligible aircraft already holds the target: the session is not needed.
-      if (!t.done && eligible) t.skipped = true;
+      a.used = true;
+      t.done = true;
+      t.commanded_s = now;
+      break;
     }
+    // A charge whose aircraft (every eligible one) already holds the target is not needed.
+    if (!t.flight && !t.done && eligible) t.skipped = true;
   }
 }
 
@@ -222,6 +266,7 @@ std::vector<sdk::Metric> OptimizedDispatch::metrics() const {
       {"plan.charge_delay_s.mean", mean(charge_delays), "s"},
       {"plan.charge_delay_s.max", max(charge_delays), "s"},
       {"plan.rejected_commands", count(rejected_), "1"},
+      {"plan.tasks_without_rotation", count(unassigned_), "1"},
   };
 }
 

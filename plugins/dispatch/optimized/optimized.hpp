@@ -7,25 +7,33 @@
 // (vertiport, step t, level x -> y) of the periodic day is a task due at t * step_s. Tasks of
 // the same count are separate tasks.
 //
+// Rotations. Before the first event the manager walks the plan step by step with one token per
+// aircraft (its plan state: vertiport, level, step from which it is available; the fleet starts
+// in sdk::fleet_at_start(), which is how the host placed it). Each task of step t at vertiport i
+// and level k takes a token at (i, k) available by t (the lowest aircraft id among several; the
+// lowest level above k when none has exactly k); the plan's flow balance guarantees one exists,
+// so every aircraft gets its own rotation: the flights and charges it flies, in order. A flight
+// moves its token to (j, k - kappa, t + tau), a charge to (i, y, t + d). Real aircraft are never
+// worse off than their tokens while the day runs to plan: tau, kappa and d are rounded up, a
+// flight uses at most kappa levels and a charge stops at exactly level y's SoC.
+//
 // Assignment. At a task's due time (a wake_at per step with tasks) and whenever an aircraft
-// becomes idle, the due tasks of each vertiport are served in order (due time, then flights
-// before charges, then the higher required level first). A flight needs an idle aircraft at its
-// origin with SoC >= the level's SoC (reserve + k · level_soc); a charge needs one with
-// SoC >= level x's. Among the eligible the one with the least charge takes it (best fit: the
-// fuller ones stay for the flights that need them; assigning the highest requirement first
-// makes this greedy match as many tasks as any assignment could). A flight boards up to every
-// seat of the passengers waiting for its destination (0 waiting: it repositions). A charge
-// goes to level y's SoC; when no idle aircraft there is below that SoC the session is not
-// needed and is skipped (counted).
+// becomes idle, every due task whose aircraft is idle at the task's vertiport is commanded. A
+// flight boards up to every seat of the passengers waiting for its destination (0 waiting: it
+// repositions). A charge goes to level y's SoC; when the aircraft already holds that SoC the
+// session is not needed and is skipped (counted). A task without a token (a plan whose flows
+// do not balance) goes to the idle aircraft at its vertiport with the least charge that has
+// the level's SoC.
 //
 // Holding. An aircraft that is ready early waits: nothing is commanded before its due time.
 // FATO queues and separation delay the lift-off on their own (the simulation models them).
 //
-// Behind the plan. A task that finds no eligible aircraft at its due time stays pending and is
-// served first-come (by due time) as soon as an eligible aircraft is idle there; it is never
-// dropped within the day. Its delay (command time - due time) is measured. A flight whose
-// command the host refuses (e.g. the wind at the real departure time needs more energy than the
-// plan's rounded-up κ) is retried with the next eligible aircraft, else stays pending.
+// Behind the plan. A task whose aircraft is not idle at its vertiport at the due time (FATO
+// queues, holding or a late predecessor) waits for it and is commanded the moment it is idle
+// there; it is never dropped within the day, and its delay (command time - due time) is
+// measured. Tasks are not handed to another aircraft: that would break the rotations of both.
+// A command the host refuses (e.g. the wind at the real departure time needs more energy than
+// the plan's rounded-up kappa) is counted and retried at the next event.
 //
 // After the horizon (the drain period: no new passengers), only the next day's planned flights
 // that find passengers waiting are flown: a periodic plan carries the last flights of the day
@@ -34,7 +42,7 @@
 // Metrics (appended to the run summary): plan.fleet, plan.flights.planned / flown / pending_at_end
 // / after_horizon, plan.charges.planned / started / skipped / pending_at_end,
 // plan.flight_delay_s.mean / p95 / max, plan.charge_delay_s.mean / max, plan.late_flights
-// (delay > late_after), plan.rejected_commands.
+// (delay > late_after), plan.rejected_commands, plan.tasks_without_rotation.
 //
 // Parameters:
 //   late_after: 1 min   a flight commanded later than this after its due time counts as late
@@ -65,11 +73,13 @@ class OptimizedDispatch final : public sdk::DispatchPolicy {
     bool done = false;
     bool skipped = false;
     double commanded_s = 0.0;
+    int aircraft = -1;  // from the rotations; -1: any eligible aircraft
   };
   const std::vector<Task>& tasks() const { return tasks_; }
 
  private:
   void build_tasks(const sdk::RunPlan& plan);
+  void assign_rotations(const sdk::RunPlan& plan, const sdk::NetworkView& view);
   void serve(const sdk::NetworkView& view, sdk::CommandSink& commands);
 
   double late_after_s_ = 60.0;
@@ -82,6 +92,7 @@ class OptimizedDispatch final : public sdk::DispatchPolicy {
   std::vector<Task> tasks_;     // sorted by (due, flight first, level descending)
   std::size_t first_open_ = 0;  // tasks before it are all done or skipped
   std::int64_t rejected_ = 0;
+  std::int64_t unassigned_ = 0;  // tasks the rotations could not give an aircraft
 };
 
 }  // namespace vertisim::plugins

@@ -1,8 +1,10 @@
 #include "planning/plan_file.hpp"
 
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 #include <ostream>
+#include <utility>
 
 #include "config/yaml_tree.hpp"
 #include "planning/planning_inputs.hpp"
@@ -20,6 +22,23 @@ void write_array(std::ostream& out, const std::vector<T>& values) {
   out << '[';
   for (std::size_t i = 0; i < values.size(); ++i) out << (i ? "," : "") << values[i];
   out << ']';
+}
+
+// A schedule as one array per field: compact, and each field readable with Params::numbers.
+template <class Row>
+void write_columns(std::ostream& out, const char* name, const std::vector<Row>& rows,
+                   std::initializer_list<std::pair<const char*, int Row::*>> fields) {
+  out << ",\n  \"" << name << "\": {";
+  bool first = true;
+  for (const auto& [field, member] : fields) {
+    std::vector<int> values;
+    values.reserve(rows.size());
+    for (const Row& r : rows) values.push_back(r.*member);
+    out << (first ? "" : ", ") << '"' << field << "\": ";
+    write_array(out, values);
+    first = false;
+  }
+  out << '}';
 }
 
 std::string quoted(const std::string& s) {
@@ -98,43 +117,19 @@ void write_plan_json(const sdk::RunPlan& run, const std::vector<std::string>& id
       << ",\n  \"rows\": " << plan.rows << ",\n  \"columns\": " << plan.columns
       << ",\n  \"integer_columns\": " << plan.integer_columns << ",\n  \"initial_idle\": ";
   write_array(out, plan.initial_idle);
-  std::vector<int> a, b, c, d, e;
-  for (const auto& f : plan.flights) {
-    a.push_back(f.origin);
-    b.push_back(f.destination);
-    c.push_back(f.departure_step);
-    d.push_back(f.soc_level);
-    e.push_back(f.count);
-  }
-  out << ",\n  \"flights\": {\"origin\": ";
-  write_array(out, a);
-  out << ", \"destination\": ";
-  write_array(out, b);
-  out << ", \"departure_step\": ";
-  write_array(out, c);
-  out << ", \"soc_level\": ";
-  write_array(out, d);
-  out << ", \"count\": ";
-  write_array(out, e);
-  a.clear(), b.clear(), c.clear(), d.clear(), e.clear();
-  for (const auto& ch : plan.charges) {
-    a.push_back(ch.vertiport);
-    b.push_back(ch.start_step);
-    c.push_back(ch.from_level);
-    d.push_back(ch.to_level);
-    e.push_back(ch.count);
-  }
-  out << "},\n  \"charges\": {\"vertiport\": ";
-  write_array(out, a);
-  out << ", \"start_step\": ";
-  write_array(out, b);
-  out << ", \"from_level\": ";
-  write_array(out, c);
-  out << ", \"to_level\": ";
-  write_array(out, d);
-  out << ", \"count\": ";
-  write_array(out, e);
-  out << "},\n  \"inputs\": ";
+  write_columns(out, "flights", plan.flights,
+                {{"origin", &sdk::PlannedFlight::origin},
+                 {"destination", &sdk::PlannedFlight::destination},
+                 {"departure_step", &sdk::PlannedFlight::departure_step},
+                 {"soc_level", &sdk::PlannedFlight::soc_level},
+                 {"count", &sdk::PlannedFlight::count}});
+  write_columns(out, "charges", plan.charges,
+                {{"vertiport", &sdk::PlannedCharge::vertiport},
+                 {"start_step", &sdk::PlannedCharge::start_step},
+                 {"from_level", &sdk::PlannedCharge::from_level},
+                 {"to_level", &sdk::PlannedCharge::to_level},
+                 {"count", &sdk::PlannedCharge::count}});
+  out << ",\n  \"inputs\": ";
   write_planning_inputs_json(run.inputs, out);
   out << "}\n";
   out.precision(precision);

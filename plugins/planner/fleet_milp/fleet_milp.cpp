@@ -55,7 +55,9 @@ std::string at_step(const sdk::PlanningInputs& in, int t) {
   return buf;
 }
 
-std::string route(int i, int j) { return std::to_string(i) + "->" + std::to_string(j); }
+std::string route(int i, int j) {
+  return std::to_string(i) + "->" + std::to_string(j);
+}
 
 std::mutex& cbc_mutex() {
   static std::mutex m;
@@ -279,8 +281,8 @@ BuiltModel build_model(const sdk::PlanningInputs& in, const MilpOptions& opt) {
       for (int y = x + 1; y < L; ++y) {
         const int d = table.at(x, y);
         if (d < 0) continue;
-        const bool kept =
-            keep[static_cast<std::size_t>(x) * static_cast<std::size_t>(L) + static_cast<std::size_t>(y)];
+        const bool kept = keep[static_cast<std::size_t>(x) * static_cast<std::size_t>(L) +
+                               static_cast<std::size_t>(y)];
         if (strong && !kept) {
           out.charge_columns_removed += S;
           continue;
@@ -291,7 +293,9 @@ BuiltModel build_model(const sdk::PlanningInputs& in, const MilpOptions& opt) {
           e.push_back({B(i, y, wrap(static_cast<long long>(t) + d, S)), 1.0});
           if (cap_base[static_cast<std::size_t>(i)] >= 0)
             for (int s = 0; s < d; ++s)
-              e.push_back({cap_base[static_cast<std::size_t>(i)] + wrap(static_cast<long long>(t) + s, S), 1.0});
+              e.push_back(
+                  {cap_base[static_cast<std::size_t>(i)] + wrap(static_cast<long long>(t) + s, S),
+                   1.0});
           const double fc = opt.count_boundary_aircraft ? crossing(t, d) : (t == 0 ? 1.0 : 0.0);
           add(fc, 0.0, true, {ColKind::charge, i, x, y, t});
         }
@@ -328,19 +332,21 @@ struct Flows {
   long long flights = 0;
 
   std::size_t node(int i, int k, int t) const {
-    return (static_cast<std::size_t>(i) * static_cast<std::size_t>(L) + static_cast<std::size_t>(k)) *
+    return (static_cast<std::size_t>(i) * static_cast<std::size_t>(L) +
+            static_cast<std::size_t>(k)) *
                static_cast<std::size_t>(S) +
            static_cast<std::size_t>(t);
   }
 };
 
-Flows compute_flows(const sdk::PlanningInputs& in, const sdk::Plan& plan, std::size_t max_problems) {
+Flows compute_flows(const sdk::PlanningInputs& in, const sdk::Plan& plan,
+                    std::size_t max_problems) {
   Flows f;
   f.S = in.steps;
   f.V = in.vertiports;
   f.L = in.soc_levels + 1;
-  const std::size_t nodes = static_cast<std::size_t>(f.V) * static_cast<std::size_t>(f.L) *
-                            static_cast<std::size_t>(f.S);
+  const std::size_t nodes =
+      static_cast<std::size_t>(f.V) * static_cast<std::size_t>(f.L) * static_cast<std::size_t>(f.S);
   f.in.assign(nodes, 0);
   f.out.assign(nodes, 0);
   f.spanning.assign(static_cast<std::size_t>(f.S), 0);
@@ -350,12 +356,14 @@ Flows compute_flows(const sdk::PlanningInputs& in, const sdk::Plan& plan, std::s
     if (f.problems.size() < max_problems) f.problems.push_back(std::move(s));
   };
   auto span = [&](int t, int length, long long count) {
-    for (int s = 1; s <= length; ++s) f.spanning[static_cast<std::size_t>(wrap(static_cast<long long>(t) + s, f.S))] += count;
+    for (int s = 1; s <= length; ++s)
+      f.spanning[static_cast<std::size_t>(wrap(static_cast<long long>(t) + s, f.S))] += count;
   };
   const int K = in.soc_levels;
   for (const sdk::PlannedFlight& p : plan.flights) {
     const std::string what = "flight " + route(p.origin, p.destination) + " at step " +
-                             std::to_string(p.departure_step) + " level " + std::to_string(p.soc_level);
+                             std::to_string(p.departure_step) + " level " +
+                             std::to_string(p.soc_level);
     if (p.origin < 0 || p.origin >= f.V || p.destination < 0 || p.destination >= f.V ||
         p.origin == p.destination || p.departure_step < 0 || p.departure_step >= f.S) {
       problem(what + ": vertiport or step out of range");
@@ -385,8 +393,8 @@ Flows compute_flows(const sdk::PlanningInputs& in, const sdk::Plan& plan, std::s
   }
   for (const sdk::PlannedCharge& c : plan.charges) {
     const std::string what = "charge at " + std::to_string(c.vertiport) + " step " +
-                             std::to_string(c.start_step) + " levels " + std::to_string(c.from_level) +
-                             "->" + std::to_string(c.to_level);
+                             std::to_string(c.start_step) + " levels " +
+                             std::to_string(c.from_level) + "->" + std::to_string(c.to_level);
     if (c.vertiport < 0 || c.vertiport >= f.V || c.start_step < 0 || c.start_step >= f.S ||
         c.from_level < 0 || c.to_level > K || c.from_level >= c.to_level) {
       problem(what + ": vertiport, step or levels out of range");
@@ -403,10 +411,12 @@ Flows compute_flows(const sdk::PlanningInputs& in, const sdk::Plan& plan, std::s
     }
     if (!charging_allowed(in, c.vertiport)) problem(what + ": vertiport has no charger");
     f.out[f.node(c.vertiport, c.from_level, c.start_step)] += c.count;
-    f.in[f.node(c.vertiport, c.to_level, wrap(static_cast<long long>(c.start_step) + d, f.S))] += c.count;
+    f.in[f.node(c.vertiport, c.to_level, wrap(static_cast<long long>(c.start_step) + d, f.S))] +=
+        c.count;
     for (int s = 0; s < d; ++s)
       f.occupancy[static_cast<std::size_t>(c.vertiport) * static_cast<std::size_t>(f.S) +
-                  static_cast<std::size_t>(wrap(static_cast<long long>(c.start_step) + s, f.S))] += c.count;
+                  static_cast<std::size_t>(wrap(static_cast<long long>(c.start_step) + s, f.S))] +=
+          c.count;
     span(c.start_step, d, c.count);
   }
   return f;
@@ -422,8 +432,8 @@ std::vector<int> minimal_initial_idle(const Flows& f) {
         bal += f.in[f.node(i, k, t)] - f.out[f.node(i, k, t)];
         low = std::min(low, bal);
       }
-      idle[static_cast<std::size_t>(i) * static_cast<std::size_t>(f.L) + static_cast<std::size_t>(k)] =
-          static_cast<int>(-low);
+      idle[static_cast<std::size_t>(i) * static_cast<std::size_t>(f.L) +
+           static_cast<std::size_t>(k)] = static_cast<int>(-low);
     }
   return idle;
 }
@@ -439,8 +449,8 @@ std::vector<int> cut_counts(const sdk::PlanningInputs& in, const sdk::Plan& plan
     counts[static_cast<std::size_t>(t)] = static_cast<int>(total);
     for (int i = 0; i < f.V; ++i)
       for (int k = 0; k < f.L; ++k)
-        idle[static_cast<std::size_t>(i) * static_cast<std::size_t>(f.L) + static_cast<std::size_t>(k)] +=
-            f.in[f.node(i, k, t)] - f.out[f.node(i, k, t)];
+        idle[static_cast<std::size_t>(i) * static_cast<std::size_t>(f.L) +
+             static_cast<std::size_t>(k)] += f.in[f.node(i, k, t)] - f.out[f.node(i, k, t)];
   }
   return counts;
 }
@@ -468,7 +478,9 @@ void resolve_lp(OsiClpSolverInterface& solver, double seconds, bool dual = false
 }
 
 // Passed to CbcMain1; it needs a function pointer.
-int cbc_callback(CbcModel*, int) { return 0; }
+int cbc_callback(CbcModel*, int) {
+  return 0;
+}
 
 struct CbcOutcome {
   bool has_solution = false;
@@ -552,20 +564,20 @@ double energy_free_lp(const sdk::PlanningInputs& in) {
         const int tau = in.flight_steps[ix];
         e[0] = {i * S + t, -1.0};
         e[1] = {j * S + wrap(static_cast<long long>(t) + tau, S), 1.0};
-        m.add_col(static_cast<double>((t + tau) / S), std::max(0, in.flight_demand[ix]), kInf, false,
-                  {ColKind::flight, i, j, 0, t}, e.data(), 2);
+        m.add_col(static_cast<double>((t + tau) / S), std::max(0, in.flight_demand[ix]), kInf,
+                  false, {ColKind::flight, i, j, 0, t}, e.data(), 2);
       }
     }
   CoinPackedMatrix matrix(true, m.rows(), m.columns(), static_cast<CoinBigIndex>(m.index.size()),
                           m.value.data(), m.index.data(), m.start.data(), nullptr);
   ClpSimplex lp;
   lp.setLogLevel(0);
-  lp.loadProblem(matrix, m.collb.data(), m.colub.data(), m.obj.data(), m.rowlb.data(), m.rowub.data());
+  lp.loadProblem(matrix, m.collb.data(), m.colub.data(), m.obj.data(), m.rowlb.data(),
+                 m.rowub.data());
   lp.primal();
   if (!lp.isProvenOptimal()) return -1.0;
   return lp.objectiveValue();
 }
-
 
 }  // namespace
 
@@ -578,35 +590,40 @@ int charge_steps(const sdk::PlanningInputs& in, int from_level, int to_level) {
       static_cast<int>(in.charge_time_s.size()) < in.soc_levels || !(in.step_s > 0.0))
     return -1;
   double sum = 0.0;
-  for (int k = from_level + 1; k <= to_level; ++k) sum += in.charge_time_s[static_cast<std::size_t>(k - 1)];
+  for (int k = from_level + 1; k <= to_level; ++k)
+    sum += in.charge_time_s[static_cast<std::size_t>(k - 1)];
   if (!std::isfinite(sum)) return -1;
   return ceil_steps(sum, in.step_s);
 }
 
 std::vector<std::string> check_inputs(const sdk::PlanningInputs& in) {
   std::vector<std::string> p;
-  if (in.vertiports < 1) p.push_back("vertiports must be >= 1, got " + std::to_string(in.vertiports));
+  if (in.vertiports < 1)
+    p.push_back("vertiports must be >= 1, got " + std::to_string(in.vertiports));
   if (in.steps < 1) p.push_back("steps must be >= 1, got " + std::to_string(in.steps));
   if (!(in.step_s > 0.0) || !std::isfinite(in.step_s))
     p.push_back("step_s must be a positive number of seconds, got " + fmt("%g", in.step_s));
-  if (in.soc_levels < 1) p.push_back("soc_levels must be >= 1, got " + std::to_string(in.soc_levels));
+  if (in.soc_levels < 1)
+    p.push_back("soc_levels must be >= 1, got " + std::to_string(in.soc_levels));
   if (!p.empty()) return p;
-  const std::size_t n = static_cast<std::size_t>(in.vertiports) * static_cast<std::size_t>(in.vertiports) *
+  const std::size_t n = static_cast<std::size_t>(in.vertiports) *
+                        static_cast<std::size_t>(in.vertiports) *
                         static_cast<std::size_t>(in.steps);
   auto size_check = [&](const std::vector<int>& v, const char* name) {
     if (v.size() != n)
-      p.push_back(std::string(name) + " has " + std::to_string(v.size()) + " entries, expected vertiports^2 * steps = " +
-                  std::to_string(n));
+      p.push_back(std::string(name) + " has " + std::to_string(v.size()) +
+                  " entries, expected vertiports^2 * steps = " + std::to_string(n));
   };
   size_check(in.flight_demand, "flight_demand");
   size_check(in.flight_steps, "flight_steps");
   size_check(in.flight_levels, "flight_levels");
   if (in.charge_time_s.size() != static_cast<std::size_t>(in.soc_levels))
-    p.push_back("charge_time_s has " + std::to_string(in.charge_time_s.size()) + " entries, expected soc_levels = " +
-                std::to_string(in.soc_levels));
+    p.push_back("charge_time_s has " + std::to_string(in.charge_time_s.size()) +
+                " entries, expected soc_levels = " + std::to_string(in.soc_levels));
   if (!in.chargers.empty() && in.chargers.size() != static_cast<std::size_t>(in.vertiports))
-    p.push_back("chargers has " + std::to_string(in.chargers.size()) + " entries, expected vertiports = " +
-                std::to_string(in.vertiports) + " (or none: no limit)");
+    p.push_back("chargers has " + std::to_string(in.chargers.size()) +
+                " entries, expected vertiports = " + std::to_string(in.vertiports) +
+                " (or none: no limit)");
   if (!p.empty()) return p;
   for (std::size_t k = 0; k < in.charge_time_s.size(); ++k)
     if (std::isnan(in.charge_time_s[k]) || in.charge_time_s[k] < 0.0)
@@ -620,13 +637,16 @@ std::vector<std::string> check_inputs(const sdk::PlanningInputs& in) {
         const std::string where = route(i, j) + " at " + at_step(in, t);
         if (in.flight_demand[ix] < 0) p.push_back("flight_demand " + where + " is negative");
         if (i == j) {
-          if (in.flight_demand[ix] != 0) p.push_back("flight_demand " + where + " is on the diagonal");
+          if (in.flight_demand[ix] != 0)
+            p.push_back("flight_demand " + where + " is on the diagonal");
           continue;
         }
         if (in.flight_steps[ix] < 1)
-          p.push_back("flight_steps " + where + " must be >= 1, got " + std::to_string(in.flight_steps[ix]));
+          p.push_back("flight_steps " + where + " must be >= 1, got " +
+                      std::to_string(in.flight_steps[ix]));
         if (in.flight_levels[ix] < 0)
-          p.push_back("flight_levels " + where + " must be >= 0, got " + std::to_string(in.flight_levels[ix]));
+          p.push_back("flight_levels " + where + " must be >= 0, got " +
+                      std::to_string(in.flight_levels[ix]));
         if (p.size() >= 20) return p;
       }
   return p;
@@ -653,8 +673,9 @@ std::vector<std::string> structural_infeasibilities(const sdk::PlanningInputs& i
         const int f = i == j ? 0 : in.flight_demand[ix];
         if (f <= 0) continue;
         const int kappa = in.flight_levels[ix];
-        const std::string what = "demand of " + std::to_string(f) + " flight(s) " + route(i, j) + " at " +
-                                 at_step(in, t) + " uses kappa = " + std::to_string(kappa) + " level(s)";
+        const std::string what = "demand of " + std::to_string(f) + " flight(s) " + route(i, j) +
+                                 " at " + at_step(in, t) +
+                                 " uses kappa = " + std::to_string(kappa) + " level(s)";
         if (forbid_below_reserve && kappa > K) {
           add(what + " but only K = " + std::to_string(K) +
               " levels lie above the reserve: no SoC level can serve it without landing below the "
@@ -674,10 +695,12 @@ std::vector<std::string> structural_infeasibilities(const sdk::PlanningInputs& i
           servable = finite;
         }
         if (!servable)
-          add(what + " but every departure level needs a recharge through a level whose charge "
-                     "time is infinite");
+          add(what +
+              " but every departure level needs a recharge through a level whose charge "
+              "time is infinite");
       }
-  if (more > 0) p.push_back("... and " + std::to_string(more) + " more demanded step(s) like these");
+  if (more > 0)
+    p.push_back("... and " + std::to_string(more) + " more demanded step(s) like these");
   return p;
 }
 
@@ -702,7 +725,8 @@ int deficit_fleet_without_repositioning(const sdk::PlanningInputs& in) {
         const long long f = in.flight_demand[ix];
         if (f <= 0) continue;
         const int tau = in.flight_steps[ix];
-        net[static_cast<std::size_t>(i) * static_cast<std::size_t>(S) + static_cast<std::size_t>(t)] += f;
+        net[static_cast<std::size_t>(i) * static_cast<std::size_t>(S) +
+            static_cast<std::size_t>(t)] += f;
         net[static_cast<std::size_t>(j) * static_cast<std::size_t>(S) +
             static_cast<std::size_t>(wrap(static_cast<long long>(t) + tau, S))] -= f;
         in_air += f * ((t + tau) / S);
@@ -712,10 +736,12 @@ int deficit_fleet_without_repositioning(const sdk::PlanningInputs& in) {
   for (int i = 0; i < V; ++i) {
     long long cum = 0, peak = 0;
     for (int t = 0; t < S; ++t) {
-      cum += net[static_cast<std::size_t>(i) * static_cast<std::size_t>(S) + static_cast<std::size_t>(t)];
+      cum += net[static_cast<std::size_t>(i) * static_cast<std::size_t>(S) +
+                 static_cast<std::size_t>(t)];
       peak = std::max(peak, cum);
     }
-    if (cum != 0) return -1;  // departures and arrivals differ: no periodic schedule without repositioning
+    if (cum != 0)
+      return -1;  // departures and arrivals differ: no periodic schedule without repositioning
     total += peak;
   }
   return static_cast<int>(total);
@@ -740,14 +766,14 @@ std::vector<std::string> verify_plan(const sdk::PlanningInputs& in, const sdk::P
   const int S = in.steps, V = in.vertiports, L = in.soc_levels + 1;
   const std::size_t cells = static_cast<std::size_t>(V) * static_cast<std::size_t>(L);
   if (plan.initial_idle.size() != cells) {
-    problem("initial_idle has " + std::to_string(plan.initial_idle.size()) + " entries, expected vertiports * (K + 1) = " +
-            std::to_string(cells));
+    problem("initial_idle has " + std::to_string(plan.initial_idle.size()) +
+            " entries, expected vertiports * (K + 1) = " + std::to_string(cells));
     return p;
   }
   for (std::size_t q = 0; q < cells; ++q)
     if (plan.initial_idle[q] < 0)
-      problem("initial_idle at vertiport " + std::to_string(q / static_cast<std::size_t>(L)) + " level " +
-              std::to_string(q % static_cast<std::size_t>(L)) + " is negative");
+      problem("initial_idle at vertiport " + std::to_string(q / static_cast<std::size_t>(L)) +
+              " level " + std::to_string(q % static_cast<std::size_t>(L)) + " is negative");
   Flows f = compute_flows(in, plan, max_problems);
   for (std::string& s : f.problems) problem(std::move(s));
 
@@ -757,8 +783,9 @@ std::vector<std::string> verify_plan(const sdk::PlanningInputs& in, const sdk::P
       for (int t = 0; t < S; ++t) {
         const std::size_t ix = in.index(i, j, t);
         if (i != j && f.served[ix] < in.flight_demand[ix])
-          problem("demand " + route(i, j) + " at " + at_step(in, t) + ": " + std::to_string(f.served[ix]) +
-                  " flight(s) planned, " + std::to_string(in.flight_demand[ix]) + " demanded");
+          problem("demand " + route(i, j) + " at " + at_step(in, t) + ": " +
+                  std::to_string(f.served[ix]) + " flight(s) planned, " +
+                  std::to_string(in.flight_demand[ix]) + " demanded");
       }
 
   // Conservation at every (i, k, t) and closure of the periodic day.
@@ -766,29 +793,33 @@ std::vector<std::string> verify_plan(const sdk::PlanningInputs& in, const sdk::P
   for (int t = 0; t < S; ++t)
     for (int i = 0; i < V; ++i)
       for (int k = 0; k < L; ++k) {
-        long long& n = idle[static_cast<std::size_t>(i) * static_cast<std::size_t>(L) + static_cast<std::size_t>(k)];
+        long long& n = idle[static_cast<std::size_t>(i) * static_cast<std::size_t>(L) +
+                            static_cast<std::size_t>(k)];
         const long long available = n + f.in[f.node(i, k, t)];
         const long long used = f.out[f.node(i, k, t)];
         if (used > available)
-          problem("vertiport " + std::to_string(i) + " level " + std::to_string(k) + " " + at_step(in, t) + ": " +
-                  std::to_string(used) + " aircraft depart or start charging but only " + std::to_string(available) +
+          problem("vertiport " + std::to_string(i) + " level " + std::to_string(k) + " " +
+                  at_step(in, t) + ": " + std::to_string(used) +
+                  " aircraft depart or start charging but only " + std::to_string(available) +
                   " are there");
         n = available - used;
       }
   for (int i = 0; i < V; ++i)
     for (int k = 0; k < L; ++k) {
-      const std::size_t q = static_cast<std::size_t>(i) * static_cast<std::size_t>(L) + static_cast<std::size_t>(k);
+      const std::size_t q =
+          static_cast<std::size_t>(i) * static_cast<std::size_t>(L) + static_cast<std::size_t>(k);
       if (idle[q] != plan.initial_idle[q])
-        problem("the day does not close at vertiport " + std::to_string(i) + " level " + std::to_string(k) + ": " +
-                std::to_string(idle[q]) + " idle after step " + std::to_string(S - 1) + ", " +
-                std::to_string(plan.initial_idle[q]) + " at step 0");
+        problem("the day does not close at vertiport " + std::to_string(i) + " level " +
+                std::to_string(k) + ": " + std::to_string(idle[q]) + " idle after step " +
+                std::to_string(S - 1) + ", " + std::to_string(plan.initial_idle[q]) + " at step 0");
     }
 
   // The same number of aircraft at every cut, equal to the fleet.
   const std::vector<int> cuts = cut_counts(in, plan, f);
   for (int c = 0; c < S; ++c)
     if (cuts[static_cast<std::size_t>(c)] != plan.fleet_size) {
-      problem("fleet_size is " + std::to_string(plan.fleet_size) + " but " + std::to_string(cuts[static_cast<std::size_t>(c)]) +
+      problem("fleet_size is " + std::to_string(plan.fleet_size) + " but " +
+              std::to_string(cuts[static_cast<std::size_t>(c)]) +
               " aircraft are present at the cut before " + at_step(in, c) +
               " (idle + in flight + charging)");
       break;
@@ -806,10 +837,13 @@ std::vector<std::string> verify_plan(const sdk::PlanningInputs& in, const sdk::P
       const int cap = in.chargers[static_cast<std::size_t>(i)];
       if (cap < 0) continue;
       for (int t = 0; t < S; ++t) {
-        const long long busy = f.occupancy[static_cast<std::size_t>(i) * static_cast<std::size_t>(S) + static_cast<std::size_t>(t)];
+        const long long busy =
+            f.occupancy[static_cast<std::size_t>(i) * static_cast<std::size_t>(S) +
+                        static_cast<std::size_t>(t)];
         if (busy > cap) {
-          problem("vertiport " + std::to_string(i) + " " + at_step(in, t) + ": " + std::to_string(busy) +
-                  " charge sessions in progress, " + std::to_string(cap) + " charger(s)");
+          problem("vertiport " + std::to_string(i) + " " + at_step(in, t) + ": " +
+                  std::to_string(busy) + " charge sessions in progress, " + std::to_string(cap) +
+                  " charger(s)");
           break;
         }
       }
@@ -831,7 +865,8 @@ struct Schedule {
 // Merges and sorts the records, then derives initial idle (the least that keeps every idle
 // count >= 0), the fleet (aircraft at the cut before step 0, or the paper's count) and the
 // objective.
-void assemble_plan(const sdk::PlanningInputs& in, const MilpOptions& opt, Schedule s, sdk::Plan& plan) {
+void assemble_plan(const sdk::PlanningInputs& in, const MilpOptions& opt, Schedule s,
+                   sdk::Plan& plan) {
   std::sort(s.flights.begin(), s.flights.end(), [](const auto& p, const auto& q) {
     return std::tie(p.departure_step, p.origin, p.destination, p.soc_level) <
            std::tie(q.departure_step, q.origin, q.destination, q.soc_level);
@@ -845,8 +880,8 @@ void assemble_plan(const sdk::PlanningInputs& in, const MilpOptions& opt, Schedu
   for (const sdk::PlannedFlight& f : s.flights) {
     if (!plan.flights.empty()) {
       sdk::PlannedFlight& b = plan.flights.back();
-      if (b.departure_step == f.departure_step && b.origin == f.origin && b.destination == f.destination &&
-          b.soc_level == f.soc_level) {
+      if (b.departure_step == f.departure_step && b.origin == f.origin &&
+          b.destination == f.destination && b.soc_level == f.soc_level) {
         b.count += f.count;
         continue;
       }
@@ -856,8 +891,8 @@ void assemble_plan(const sdk::PlanningInputs& in, const MilpOptions& opt, Schedu
   for (const sdk::PlannedCharge& c : s.charges) {
     if (!plan.charges.empty()) {
       sdk::PlannedCharge& b = plan.charges.back();
-      if (b.start_step == c.start_step && b.vertiport == c.vertiport && b.from_level == c.from_level &&
-          b.to_level == c.to_level) {
+      if (b.start_step == c.start_step && b.vertiport == c.vertiport &&
+          b.from_level == c.from_level && b.to_level == c.to_level) {
         b.count += c.count;
         continue;
       }
@@ -917,8 +952,8 @@ struct ArcModel {
   OsiClpSolverInterface solver;
 };
 
-void load_arc_model(const sdk::PlanningInputs& in, const MilpOptions& opt, CbcLogHandler& handler, ArcModel& a,
-                    MilpReport& rep, const sdk::Log& log) {
+void load_arc_model(const sdk::PlanningInputs& in, const MilpOptions& opt, CbcLogHandler& handler,
+                    ArcModel& a, MilpReport& rep, const sdk::Log& log) {
   const Clock::time_point b0 = Clock::now();
   a.bm = build_model(in, opt);
   ColumnModel& m = a.bm.m;
@@ -929,17 +964,20 @@ void load_arc_model(const sdk::PlanningInputs& in, const MilpOptions& opt, CbcLo
   a.solver.passInMessageHandler(&handler);
   a.solver.getModelPtr()->passInMessageHandler(&handler);
   {
-    CoinPackedMatrix matrix(true, m.rows(), m.columns(), static_cast<CoinBigIndex>(m.index.size()), m.value.data(),
-                            m.index.data(), m.start.data(), nullptr);
-    a.solver.loadProblem(matrix, m.collb.data(), m.colub.data(), m.obj.data(), m.rowlb.data(), m.rowub.data());
+    CoinPackedMatrix matrix(true, m.rows(), m.columns(), static_cast<CoinBigIndex>(m.index.size()),
+                            m.value.data(), m.index.data(), m.start.data(), nullptr);
+    a.solver.loadProblem(matrix, m.collb.data(), m.colub.data(), m.obj.data(), m.rowlb.data(),
+                         m.rowub.data());
   }
   a.solver.setInteger(m.integers.data(), static_cast<int>(m.integers.size()));
   rep.build_s += seconds_since(b0);
   if (log.enabled(sdk::LogLevel::info))
-    log.info("planner: " + std::string(to_string(opt.formulation)) + " MILP, " + std::to_string(in.vertiports) +
-             " vertiports x " + std::to_string(in.steps) + " steps x " + std::to_string(in.soc_levels + 1) +
-             " levels: " + std::to_string(m.rows()) + " rows, " + std::to_string(m.columns()) + " columns (" +
-             std::to_string(m.integers.size()) + " integer), " + std::to_string(a.bm.charge_columns_removed) +
+    log.info("planner: " + std::string(to_string(opt.formulation)) + " MILP, " +
+             std::to_string(in.vertiports) + " vertiports x " + std::to_string(in.steps) +
+             " steps x " + std::to_string(in.soc_levels + 1) +
+             " levels: " + std::to_string(m.rows()) + " rows, " + std::to_string(m.columns()) +
+             " columns (" + std::to_string(m.integers.size()) + " integer), " +
+             std::to_string(a.bm.charge_columns_removed) +
              " dominated charge sessions removed; built in " + fmt("%.3f s", rep.build_s));
 }
 
@@ -958,13 +996,11 @@ Schedule arc_schedule(const ColumnModel& m, const std::vector<double>& x) {
   return s;
 }
 
-Stage run_arc_cbc(ArcModel& a, const MilpOptions& opt, CbcLogHandler& handler, double seconds, double cutoff,
-                  MilpReport& rep) {
+// `increment`: the least improvement of a new solution (exact when objective values of integer
+// solutions are spaced by more than that); `cutoff`: only solutions below it count.
+Stage run_arc_cbc(ArcModel& a, const MilpOptions& opt, CbcLogHandler& handler, double seconds,
+                  double increment, double cutoff, MilpReport& rep) {
   const Clock::time_point mip0 = Clock::now();
-  // Objective values of integer solutions differ by at least α (fleet and flights are integers
-  // and α · flights < 1), so asking CBC for that much improvement is exact.
-  const bool strong = opt.formulation == Formulation::strengthened;
-  const double increment = strong && opt.flight_weight > 0.0 ? opt.flight_weight * (1.0 - 1e-3) : 0.0;
   const CbcOutcome r = run_cbc(a.solver, handler, opt, seconds, increment, cutoff);
   rep.mip_s += seconds_since(mip0);
   Stage st = stage_of(r);
@@ -974,10 +1010,12 @@ Stage run_arc_cbc(ArcModel& a, const MilpOptions& opt, CbcLogHandler& handler, d
 
 }  // namespace
 
-MilpReport solve_fleet_milp_report(const sdk::PlanningInputs& in, const MilpOptions& opt, const sdk::Log& log) {
+MilpReport solve_fleet_milp_report(const sdk::PlanningInputs& in, const MilpOptions& opt,
+                                   const sdk::Log& log) {
   const Clock::time_point t0 = Clock::now();
   const Clock::time_point deadline =
-      t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(std::max(0.0, opt.time_limit_s)));
+      t0 + std::chrono::duration_cast<Clock::duration>(
+               std::chrono::duration<double>(std::max(0.0, opt.time_limit_s)));
   MilpReport rep;
   sdk::Plan& plan = rep.plan;
   const double alpha = opt.flight_weight;
@@ -994,12 +1032,14 @@ MilpReport solve_fleet_milp_report(const sdk::PlanningInputs& in, const MilpOpti
     log.error("planner: " + plan.message);
     return finish();
   }
-  if (!(opt.flight_weight >= 0.0) || !std::isfinite(opt.flight_weight) || !(opt.time_limit_s > 0.0)) {
+  if (!(opt.flight_weight >= 0.0) || !std::isfinite(opt.flight_weight) ||
+      !(opt.time_limit_s > 0.0)) {
     plan.status = sdk::PlanStatus::error;
     plan.message = "invalid options: flight_weight must be >= 0 and time_limit > 0";
     return finish();
   }
-  if (std::vector<std::string> why = structural_infeasibilities(in, opt.forbid_below_reserve); !why.empty()) {
+  if (std::vector<std::string> why = structural_infeasibilities(in, opt.forbid_below_reserve);
+      !why.empty()) {
     plan.status = sdk::PlanStatus::infeasible;
     plan.message = "infeasible: " + why.front();
     for (std::size_t q = 1; q < why.size(); ++q) plan.message += "; " + why[q];
@@ -1009,7 +1049,8 @@ MilpReport solve_fleet_milp_report(const sdk::PlanningInputs& in, const MilpOpti
 
   std::lock_guard<std::mutex> lock(cbc_mutex());
   const bool strong = opt.formulation == Formulation::strengthened;
-  // Objective values of different integer solutions differ by at least α (see run_arc_cbc).
+  // Objective values of different integer solutions differ by at least α (fleet and flights
+  // are integers and α · flights < 1).
   const double spacing = alpha > 0.0 ? alpha * (1.0 - 1e-3) : 1e-9;
   CbcLogHandler handler(log);
   handler.setLogLevel(std::clamp(opt.log_level, 0, 4));
@@ -1039,7 +1080,8 @@ MilpReport solve_fleet_milp_report(const sdk::PlanningInputs& in, const MilpOpti
     return finish();
   };
   auto time_message = [&](const std::string& when) {
-    return "time limit (" + fmt("%g s", opt.time_limit_s) + ") reached " + when + "; bound " + fmt("%.6f", bound);
+    return "time limit (" + fmt("%g s", opt.time_limit_s) + ") reached " + when + "; bound " +
+           fmt("%.6f", bound);
   };
 
   if (strong && opt.count_boundary_aircraft) {
@@ -1061,7 +1103,9 @@ MilpReport solve_fleet_milp_report(const sdk::PlanningInputs& in, const MilpOpti
       for (int r : arc.bm.cap_rows) solver.setRowUpper(r, kInf);
       resolve_lp(solver, remaining());
       if (solver.isProvenOptimal())
-        why += "; without the charger limits it is feasible: the chargers cannot supply the energy the demand needs";
+        why +=
+            "; without the charger limits it is feasible: the chargers cannot supply the energy "
+            "the demand needs";
     }
     rep.lp_s += seconds_since(lp0);
     bound = kInf;
@@ -1074,48 +1118,66 @@ MilpReport solve_fleet_milp_report(const sdk::PlanningInputs& in, const MilpOpti
   rep.lp_bound = solver.getObjValue();
   bound = rep.lp_bound;
   int fleet_lo = 0;
+  if (log.enabled(sdk::LogLevel::debug))
+    log.debug("planner: root LP " + fmt("%.6f", rep.lp_bound) + " in " +
+              fmt("%.3f s", seconds_since(lp0)) + ", " +
+              std::to_string(solver.getIterationCount()) + " iterations");
 
   if (strong) {
     std::unique_ptr<CoinWarmStart> basis1(solver.getWarmStart());
-    // Fleet-only LP: ceil(min F) bounds every integer solution's fleet.
-    const std::vector<double> cost(m.obj);
+    // Fleet-only LP: ceil(min F) bounds every integer solution's fleet. The tolerances below
+    // absorb CLP's (primal-feasible, dual-within-1e-7) optimality: they can only weaken a bound.
     for (int c = 0; c < m.columns(); ++c) solver.setObjCoeff(c, c == F ? 1.0 : 0.0);
     resolve_lp(solver, remaining());
     std::vector<double> rc2;
     if (solver.isProvenOptimal()) {
       rep.fleet_lp_bound = solver.getObjValue();
-      fleet_lo = static_cast<int>(std::ceil(rep.fleet_lp_bound - 1e-6));
+      fleet_lo = static_cast<int>(std::ceil(rep.fleet_lp_bound - 1e-3));
       rc2.assign(solver.getReducedCost(), solver.getReducedCost() + m.columns());
     }
     fleet_lo = std::max(fleet_lo, rep.energy_free_bound);
     rep.fleet_lower_bound = fleet_lo;
-    for (int c = 0; c < m.columns(); ++c) solver.setObjCoeff(c, cost[static_cast<std::size_t>(c)]);
+    if (log.enabled(sdk::LogLevel::debug))
+      log.debug("planner: fleet LP " + fmt("%.6f", rep.fleet_lp_bound) + " after " +
+                fmt("%.3f s", seconds_since(lp0)) + ", " +
+                std::to_string(solver.getIterationCount()) + " iterations");
+    // From here on the fleet is fixed and the objective is the number of flights, with unit
+    // costs: minimising it is minimising fleet + α · flights, and unlike α-sized costs (100 x
+    // CLP's dual tolerance) unit costs give LP optima and CBC cutoffs that can be trusted.
+    for (int c = 0; c < m.columns(); ++c)
+      solver.setObjCoeff(c,
+                         m.info[static_cast<std::size_t>(c)].kind == ColKind::flight ? 1.0 : 0.0);
     solver.setWarmStart(basis1.get());
     // Flights LP at the fleet bound: with fleet = fleet_lo, at least ceil(N_LP) flights.
     solver.setColBounds(F, fleet_lo, fleet_lo);
-    resolve_lp(solver, remaining(), /*dual=*/true);
+    resolve_lp(solver, remaining());
     long long flights_lo = 0;
-    if (solver.isProvenOptimal() && alpha > 0.0)
-      flights_lo = static_cast<long long>(std::ceil((solver.getObjValue() - fleet_lo) / alpha - 1e-6));
+    if (solver.isProvenOptimal()) {
+      const double n = solver.getObjValue();
+      flights_lo = static_cast<long long>(std::ceil(n - 1e-4 * std::max(1.0, n)));
+    }
     flights_lo = std::max(flights_lo, arc.bm.demanded_flights);
     rep.flights_lower_bound = flights_lo;
     bound = std::max(bound, fleet_lo + alpha * static_cast<double>(flights_lo));
     rep.lp_s += seconds_since(lp0);
     if (log.enabled(sdk::LogLevel::info))
-      log.info("planner: root LP " + fmt("%.6f", rep.lp_bound) + ", fleet LP " + fmt("%.4f", rep.fleet_lp_bound) +
-               " (energy-free " + std::to_string(rep.energy_free_bound) + "): fleet >= " + std::to_string(fleet_lo) +
-               ", flights >= " + std::to_string(flights_lo) + " at that fleet; LPs " + fmt("%.3f s", rep.lp_s));
+      log.info("planner: root LP " + fmt("%.6f", rep.lp_bound) + ", fleet LP " +
+               fmt("%.4f", rep.fleet_lp_bound) + " (energy-free " +
+               std::to_string(rep.energy_free_bound) + "): fleet >= " + std::to_string(fleet_lo) +
+               ", flights >= " + std::to_string(flights_lo) + " at that fleet; LPs " +
+               fmt("%.3f s", rep.lp_s));
 
     // Branch and cut at a fixed fleet: fleet_lo first, then fleet_lo + 1, ... while CBC proves
-    // each infeasible; the first fleet with a schedule is the optimal fleet. Reduced-cost
-    // fixing (exact) shrinks each run: with the fleet LP optimum F0 and its reduced costs d >= 0,
-    // every LP solution x has fleet >= F0 + Σ d_j x_j, so at fleet F an integer column with
-    // d_j > F - F0 is 0 in every solution.
-    for (int fleet = fleet_lo; remaining() > 0.0; ++fleet) {
+    // each infeasible; the first fleet with a schedule is the optimal fleet. At a fixed fleet the
+    // objective is the number of flights, an integer: CBC's increment is 1 (any better solution
+    // has at least one flight fewer). Reduced-cost fixing (exact) shrinks each run:
+    // with the fleet LP optimum F0 and its reduced costs d, every LP solution x has
+    // fleet >= F0 + Σ d_j x_j, so at fleet F an integer column with d_j > F - F0 is 0.
+    for (int fleet = fleet_lo; !proven && remaining() > 0.0; ++fleet) {
       for (int c : m.integers) solver.setColUpper(c, kInf);
       solver.setColBounds(F, fleet, fleet);
       std::int64_t fixed = 0;
-      const double slack = fleet - rep.fleet_lp_bound + 1e-7;
+      const double slack = fleet - rep.fleet_lp_bound + 1e-3;
       for (int c : m.integers)
         if (c != F && !rc2.empty() && rc2[static_cast<std::size_t>(c)] > slack) {
           solver.setColUpper(c, 0.0);
@@ -1123,13 +1185,26 @@ MilpReport solve_fleet_milp_report(const sdk::PlanningInputs& in, const MilpOpti
         }
       rep.columns_fixed = fixed;
       if (log.enabled(sdk::LogLevel::info))
-        log.info("planner: branch and cut at fleet " + std::to_string(fleet) + "; reduced-cost fixing removed " +
-                 std::to_string(fixed) + " of " + std::to_string(m.integers.size()) + " integer columns");
-      Stage s = run_arc_cbc(arc, opt, handler, remaining(), kInf, rep);
+        log.info("planner: branch and cut at fleet " + std::to_string(fleet) +
+                 "; reduced-cost fixing removed " + std::to_string(fixed) + " of " +
+                 std::to_string(m.integers.size()) + " integer columns");
+      // CBC starts from this basis: re-optimise it here with primal simplex (CBC's own initial
+      // solve would use the dual simplex, which is far slower on this model).
+      const Clock::time_point r0 = Clock::now();
+      resolve_lp(solver, remaining());
+      rep.lp_s += seconds_since(r0);
+      if (solver.isProvenPrimalInfeasible()) {
+        rep.fleet_lower_bound = fleet + 1;
+        bound = std::max(bound, fleet + 1 + alpha * static_cast<double>(arc.bm.demanded_flights));
+        continue;
+      }
+      Stage s = run_arc_cbc(arc, opt, handler, remaining(), 1.0 - 1e-3, kInf, rep);
       if (s.kind == Stage::solution) {
         take(std::move(s.schedule));
-        bound = std::max(bound, std::min(s.bound, plan.objective));
-        if (s.finished && s.bound >= plan.objective - spacing) {
+        const double nb = std::ceil(s.bound - 1e-4 * std::max(1.0, std::fabs(s.bound)));
+        bound = std::max(
+            bound, std::min(fleet + alpha * std::max<double>(nb, flights_lo), plan.objective));
+        if (s.finished && nb >= static_cast<double>(flight_count(plan))) {
           proven = true;
           how = fleet == fleet_lo ? "fleet at its LP bound, flights by branch and cut"
                                   : "lower fleets proven infeasible, flights by branch and cut";
@@ -1137,7 +1212,8 @@ MilpReport solve_fleet_milp_report(const sdk::PlanningInputs& in, const MilpOpti
         break;
       }
       if (s.kind != Stage::infeasible) {
-        bound = std::max(bound, s.bound);
+        if (s.bound > -1e30)
+          bound = std::max(bound, fleet + alpha * std::max<double>(s.bound, flights_lo));
         break;  // time limit (or CBC gave up)
       }
       rep.fleet_lower_bound = fleet + 1;  // proven: no schedule with this fleet
@@ -1146,7 +1222,7 @@ MilpReport solve_fleet_milp_report(const sdk::PlanningInputs& in, const MilpOpti
   } else {
     rep.lp_s += seconds_since(lp0);
     if (remaining() > 0.0) {
-      Stage s = run_arc_cbc(arc, opt, handler, remaining(), kInf, rep);
+      Stage s = run_arc_cbc(arc, opt, handler, remaining(), 0.0, kInf, rep);
       if (s.kind == Stage::solution) {
         take(std::move(s.schedule));
         bound = std::max(bound, std::min(s.bound, plan.objective));
@@ -1157,7 +1233,8 @@ MilpReport solve_fleet_milp_report(const sdk::PlanningInputs& in, const MilpOpti
       } else if (s.kind == Stage::infeasible) {
         bound = kInf;
         return fail(sdk::PlanStatus::infeasible,
-                    "infeasible: CBC proved that no integer schedule exists (the LP relaxation is feasible; check "
+                    "infeasible: CBC proved that no integer schedule exists (the LP relaxation is "
+                    "feasible; check "
                     "charger limits and the charge times against the demand)");
       } else {
         bound = std::max(bound, s.bound);
@@ -1165,7 +1242,8 @@ MilpReport solve_fleet_milp_report(const sdk::PlanningInputs& in, const MilpOpti
     }
   }
   if (!have)
-    return fail(sdk::PlanStatus::time_limit_no_solution, time_message("without an integer solution"));
+    return fail(sdk::PlanStatus::time_limit_no_solution,
+                time_message("without an integer solution"));
 
   const long long flights = flight_count(plan);
   if (proven) bound = plan.objective;
@@ -1180,15 +1258,18 @@ MilpReport solve_fleet_milp_report(const sdk::PlanningInputs& in, const MilpOpti
                    std::to_string(plan.fleet_size) + ", " + std::to_string(flights) + " flights";
   } else {
     plan.status = sdk::PlanStatus::feasible;
-    plan.message = std::string(remaining() <= 0.0 ? "time limit reached" : "stopped at the relative gap") + ": fleet " +
-                   std::to_string(plan.fleet_size) + ", objective " + fmt("%.6f", plan.objective) + ", bound " +
-                   fmt("%.6f", plan.best_bound) + ", gap " + fmt("%.3g %%", 100.0 * plan.relative_gap);
+    plan.message =
+        std::string(remaining() <= 0.0 ? "time limit reached" : "stopped at the relative gap") +
+        ": fleet " + std::to_string(plan.fleet_size) + ", objective " +
+        fmt("%.6f", plan.objective) + ", bound " + fmt("%.6f", plan.best_bound) + ", gap " +
+        fmt("%.3g %%", 100.0 * plan.relative_gap);
   }
   if (alpha * static_cast<double>(flights) >= 0.5)
-    log.warn("planner: flight_weight x flights = " + fmt("%.3f", alpha * static_cast<double>(flights)) +
-             " is not small against 1: the objective may trade aircraft for flights");
-  plan.message += "; rows " + std::to_string(plan.rows) + ", columns " + std::to_string(plan.columns) + ", LP bound " +
-                  fmt("%.6f", rep.lp_bound);
+    log.warn(
+        "planner: flight_weight x flights = " + fmt("%.3f", alpha * static_cast<double>(flights)) +
+        " is not small against 1: the objective may trade aircraft for flights");
+  plan.message += "; rows " + std::to_string(plan.rows) + ", columns " +
+                  std::to_string(plan.columns) + ", LP bound " + fmt("%.6f", rep.lp_bound);
   rep.verification = verify_plan(in, plan);
   if (!rep.verification.empty() && opt.count_boundary_aircraft && opt.forbid_below_reserve) {
     plan.status = sdk::PlanStatus::error;
@@ -1197,13 +1278,14 @@ MilpReport solve_fleet_milp_report(const sdk::PlanningInputs& in, const MilpOpti
   }
   finish();
   if (log.enabled(sdk::LogLevel::info))
-    log.info("planner: " + std::string(sdk::to_string(plan.status)) + ", " + plan.message + "; total " +
-             fmt("%.3f s", plan.solve_s) + " (build " + fmt("%.3f", rep.build_s) + ", LP " + fmt("%.3f", rep.lp_s) +
-             ", branch and cut " + fmt("%.3f", rep.mip_s) + ")");
+    log.info("planner: " + std::string(sdk::to_string(plan.status)) + ", " + plan.message +
+             "; total " + fmt("%.3f s", plan.solve_s) + " (build " + fmt("%.3f", rep.build_s) +
+             ", LP " + fmt("%.3f", rep.lp_s) + ", branch and cut " + fmt("%.3f", rep.mip_s) + ")");
   return rep;
 }
 
-sdk::Plan solve_fleet_milp(const sdk::PlanningInputs& inputs, const MilpOptions& options, const sdk::Log& log) {
+sdk::Plan solve_fleet_milp(const sdk::PlanningInputs& inputs, const MilpOptions& options,
+                           const sdk::Log& log) {
   return solve_fleet_milp_report(inputs, options, log).plan;
 }
 

@@ -53,10 +53,10 @@ enum class Formulation : std::uint8_t {
 const char* to_string(Formulation f);
 
 struct MilpOptions {
-  double time_limit_s = 60.0;  // wall clock, model building included
-  double relative_gap = 0.0;   // stop when (best - bound) / |best| <= this; 0 = prove optimality
-  int threads = 1;             // CBC threads (CBC's parallel search is not deterministic)
-  std::uint64_t seed = 0;      // CBC/CLP random seed; 0 = CBC's default
+  double time_limit_s = 60.0;   // wall clock, model building included
+  double relative_gap = 0.0;    // stop when (best - bound) / |best| <= this; 0 = prove optimality
+  int threads = 1;              // CBC threads (CBC's parallel search is not deterministic)
+  std::uint64_t seed = 0;       // CBC/CLP random seed; 0 = CBC's default
   double flight_weight = 1e-5;  // α; α · (number of flights) must stay below 1
   Formulation formulation = Formulation::strengthened;
   int log_level = 1;  // CBC verbosity 0 (silent) .. 4; messages go to sdk::Log at debug level
@@ -71,17 +71,17 @@ struct MilpOptions {
 // What solve_fleet_milp_report() knows beyond the SDK's Plan.
 struct MilpReport {
   sdk::Plan plan;
-  double lp_bound = 0.0;         // root LP relaxation of the objective (fleet + α · flights)
-  double fleet_lp_bound = 0.0;   // LP relaxation of the fleet alone (strengthened form)
-  int energy_free_bound = 0;     // energy_free_fleet_bound(), a valid lower bound on the fleet
-  int fleet_lower_bound = 0;     // the proven lower bound the solver started from
+  double lp_bound = 0.0;        // root LP relaxation of the objective (fleet + α · flights)
+  double fleet_lp_bound = 0.0;  // LP relaxation of the fleet alone (strengthened form)
+  int energy_free_bound = 0;    // energy_free_fleet_bound(), a valid lower bound on the fleet
+  int fleet_lower_bound = 0;    // the proven lower bound the solver started from
   std::int64_t charge_columns_removed = 0;  // dominated charge sessions not generated
-  double build_s = 0.0;          // building the model (and the energy-free bound)
-  double lp_s = 0.0;             // own root LP solves before branch and cut
-  double mip_s = 0.0;            // CbcMain1
-  std::int64_t flights_lower_bound = 0;  // LP bound on flights at fleet_lower_bound
-  std::int64_t columns_fixed = 0;        // integer columns fixed to 0 by reduced-cost fixing
-  std::vector<std::string> verification;  // verify_plan() of the returned plan (empty = valid)
+  double build_s = 0.0;                     // building the model (and the energy-free bound)
+  double lp_s = 0.0;                        // own root LP solves before branch and cut
+  double mip_s = 0.0;                       // CbcMain1
+  std::int64_t flights_lower_bound = 0;     // LP bound on flights at fleet_lower_bound
+  std::int64_t columns_fixed = 0;           // integer columns fixed to 0 by reduced-cost fixing
+  std::vector<std::string> verification;    // verify_plan() of the returned plan (empty = valid)
 };
 
 // Solves the MILP. Never throws for bad inputs: they come back as PlanStatus::error /

@@ -126,7 +126,11 @@ int plan_command(const GlobalOptions& global, const ScenarioOptions& scenario_op
   });
   std::vector<std::string> names;
   for (const auto& v : ids) names.push_back(v.id);
-  publish(dir / "plan.json", [&](std::ostream& o) { planning::write_plan_json(run, names, o); });
+  const bool solved =
+      plan.status == sdk::PlanStatus::optimal || plan.status == sdk::PlanStatus::feasible;
+  // Only a plan that can be flown becomes a plan file (planning.plan of a run reads it).
+  if (solved)
+    publish(dir / "plan.json", [&](std::ostream& o) { planning::write_plan_json(run, names, o); });
   publish(dir / "plan_summary.json", [&](std::ostream& o) {
     o.precision(17);
     o << "{\n  \"scenario\": \"" << scenario.name << "\",\n  \"status\": \""
@@ -138,8 +142,6 @@ int plan_command(const GlobalOptions& global, const ScenarioOptions& scenario_op
       << ",\n  \"step_s\": " << in.step_s << ",\n  \"soc_levels\": " << in.soc_levels << "\n}\n";
   });
   std::printf("schedules in %s\n", dir.string().c_str());
-  const bool solved =
-      plan.status == sdk::PlanStatus::optimal || plan.status == sdk::PlanStatus::feasible;
   return solved ? 0 : 1;
 }
 

@@ -477,6 +477,83 @@ void resolve_lp(OsiClpSolverInterface& solver, double seconds, bool dual = false
   solver.resolve();
 }
 
+// ---------------------------------------------------------------------------------------------
+// Fractional diving: the primal heuristic at a fixed fleet.
+//
+// From an optimal LP solution, rounds a batch of the integer columns whose values are closest to
+// an integer (lower bound raised to ceil(x) when the fraction is >= 0.5, upper bound lowered to
+// floor(x) otherwise), re-solves the LP with the primal simplex from the current basis (the
+// dual simplex, the usual choice after bound changes, is 5-20x slower here) and repeats until
+// the LP solution is integral. The batch doubles after a success. A batch that makes the LP
+// infeasible is undone and retried at half the size; a single column is then tried the other way
+// round. Returns the integral solution, or an empty vector. The column bounds are restored on
+// return.
+std::vector<double> fractional_dive(OsiClpSolverInterface& solver, const std::vector<int>& integers,
+                                    Clock::time_point deadline, int& rounds) {
+  const int n = solver.getNumCols();
+  const std::vector<double> lb0(solver.getColLower(), solver.getColLower() + n);
+  const std::vector<double> ub0(solver.getColUpper(), solver.getColUpper() + n);
+  auto seconds = [&]() { return std::chrono::duration<double>(deadline - Clock::now()).count(); };
+  std::vector<double> result;
+  std::size_t batch = 64;
+  struct Change {
+    int col;
+    double lb, ub;  // previous bounds
+  };
+  rounds = 0;
+  bool optimal = solver.isProvenOptimal();
+  while (Clock::now() < deadline && optimal) {
+    ++rounds;
+    const double* x = solver.getColSolution();
+    std::vector<std::pair<double, int>> frac;  // (distance to the nearest integer, column)
+    for (int c : integers) {
+      const double f = x[c] - std::floor(x[c]);
+      if (f > 1e-6 && f < 1.0 - 1e-6) frac.push_back({std::min(f, 1.0 - f), c});
+    }
+    if (frac.empty()) {
+      result.assign(x, x + n);
+      break;
+    }
+    std::sort(frac.begin(), frac.end());
+    const std::vector<double> xs(x, x + n);
+    const std::unique_ptr<CoinWarmStart> basis(solver.getWarmStart());
+    bool moved = false;
+    for (int flip = 0; flip < 2 && !moved; ++flip) {
+      std::size_t size = std::min(batch, frac.size());
+      while (size >= 1 && Clock::now() < deadline) {
+        std::vector<Change> changes;
+        for (std::size_t q = 0; q < size; ++q) {
+          const int c = frac[q].second;
+          const double v = xs[static_cast<std::size_t>(c)];
+          const bool up = (v - std::floor(v) >= 0.5) != (flip == 1);
+          changes.push_back({c, solver.getColLower()[c], solver.getColUpper()[c]});
+          if (up)
+            solver.setColLower(c, std::ceil(v));
+          else
+            solver.setColUpper(c, std::floor(v));
+        }
+        resolve_lp(solver, seconds());
+        if (solver.isProvenOptimal()) {
+          moved = true;
+          batch = std::min<std::size_t>(2 * size, 1024);
+          break;
+        }
+        // Undo: the bounds and the basis of the last optimal LP (whose solution is xs).
+        for (const Change& ch : changes) solver.setColBounds(ch.col, ch.lb, ch.ub);
+        solver.setWarmStart(basis.get());
+        if (size == 1) break;
+        size /= 2;
+      }
+      if (flip == 0 && !moved) batch = 1;
+    }
+    if (!moved) break;
+    optimal = solver.isProvenOptimal();
+  }
+  for (int c = 0; c < n; ++c)
+    solver.setColBounds(c, lb0[static_cast<std::size_t>(c)], ub0[static_cast<std::size_t>(c)]);
+  return result;
+}
+
 // Passed to CbcMain1; it needs a function pointer.
 int cbc_callback(CbcModel*, int) {
   return 0;
@@ -1198,7 +1275,62 @@ MilpReport solve_fleet_milp_report(const sdk::PlanningInputs& in, const MilpOpti
         bound = std::max(bound, fleet + 1 + alpha * static_cast<double>(arc.bm.demanded_flights));
         continue;
       }
-      Stage s = run_arc_cbc(arc, opt, handler, remaining(), 1.0 - 1e-3, kInf, rep);
+      // The flights LP at this fleet bounds the flights of every schedule with this fleet.
+      long long flights_here = arc.bm.demanded_flights;
+      if (solver.isProvenOptimal()) {
+        const double nlp = solver.getObjValue();
+        flights_here = std::max(flights_here,
+                                static_cast<long long>(std::ceil(nlp - 1e-4 * std::max(1.0, nlp))));
+      }
+      if (fleet == fleet_lo) flights_here = std::max(flights_here, flights_lo);
+      // Primal heuristic: a schedule meeting the flights bound is optimal without branching.
+      if (solver.isProvenOptimal() && remaining() > 0.0) {
+        const Clock::time_point d0 = Clock::now();
+        const double budget = std::min(remaining(), 0.3 * remaining() + 1.0);
+        int rounds = 0;
+        std::vector<double> x = fractional_dive(
+            solver, m.integers,
+            d0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(budget)),
+            rounds);
+        rep.dive_s += seconds_since(d0);
+        rep.dive_rounds += rounds;
+        if (!x.empty()) {
+          take(arc_schedule(m, x));
+          if (plan.fleet_size <= fleet && flight_count(plan) <= flights_here) {
+            proven = true;
+            how = fleet == fleet_lo ? "meets the LP bounds on fleet and flights"
+                                    : "lower fleets proven infeasible, flights at the LP bound";
+            break;
+          }
+        }
+        if (log.enabled(sdk::LogLevel::info))
+          log.info("planner: fractional dive at fleet " + std::to_string(fleet) + ", " +
+                   std::to_string(rounds) + " rounds in " + fmt("%.3f s", seconds_since(d0)) +
+                   ": " +
+                   (x.empty() ? std::string("no schedule")
+                              : std::to_string(flight_count(plan)) + " flights (bound " +
+                                    std::to_string(flights_here) + ")"));
+        resolve_lp(solver, remaining());
+      }
+      const bool improve = have && plan.fleet_size == fleet;
+      const double cutoff = improve ? static_cast<double>(flight_count(plan)) - 0.5 : kInf;
+      Stage s = run_arc_cbc(arc, opt, handler, remaining(), 1.0 - 1e-3, cutoff, rep);
+      if (improve && s.kind == Stage::infeasible) {
+        proven = true;  // nothing with fewer flights exists at this fleet
+        how = "branch and cut proved that no schedule with fewer flights exists";
+        break;
+      }
+      if (improve && s.kind != Stage::solution) {
+        if (s.bound > -1e30)
+          bound = std::max(
+              bound,
+              std::min(
+                  plan.objective,
+                  fleet + alpha * std::max<double>(
+                                      std::ceil(s.bound - 1e-4 * std::max(1.0, std::fabs(s.bound))),
+                                      flights_here)));
+        break;  // time limit with the dive's incumbent
+      }
       if (s.kind == Stage::solution) {
         take(std::move(s.schedule));
         const double nb = std::ceil(s.bound - 1e-4 * std::max(1.0, std::fabs(s.bound)));

@@ -81,6 +81,8 @@ struct MilpReport {
   double mip_s = 0.0;                       // CbcMain1
   std::int64_t flights_lower_bound = 0;     // LP bound on flights at fleet_lower_bound
   std::int64_t columns_fixed = 0;           // integer columns fixed to 0 by reduced-cost fixing
+  int dive_rounds = 0;                      // LP re-solves of the fractional dive
+  double dive_s = 0.0;                      // time in the fractional dive
   std::vector<std::string> verification;    // verify_plan() of the returned plan (empty = valid)
 };
 

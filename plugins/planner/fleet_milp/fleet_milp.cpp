@@ -489,13 +489,18 @@ void resolve_lp(OsiClpSolverInterface& solver, double seconds, bool dual = false
 // round. Returns the integral solution, or an empty vector. The column bounds are restored on
 // return.
 std::vector<double> fractional_dive(OsiClpSolverInterface& solver, const std::vector<int>& integers,
-                                    Clock::time_point deadline, int& rounds) {
+                                    Clock::time_point deadline, int& rounds, const sdk::Log& log) {
   const int n = solver.getNumCols();
   const std::vector<double> lb0(solver.getColLower(), solver.getColLower() + n);
   const std::vector<double> ub0(solver.getColUpper(), solver.getColUpper() + n);
   auto seconds = [&]() { return std::chrono::duration<double>(deadline - Clock::now()).count(); };
   std::vector<double> result;
   std::size_t batch = 64;
+  // A re-solve that takes far more iterations than the last successful one is usually heading
+  // for infeasibility: it is stopped and counted as a failure.
+  int good_iterations = 2000;
+  ClpSimplex* clp = solver.getModelPtr();
+  const int max_iterations0 = clp->maximumIterations();
   struct Change {
     int col;
     double lb, ub;  // previous bounds
@@ -532,10 +537,23 @@ std::vector<double> fractional_dive(OsiClpSolverInterface& solver, const std::ve
           else
             solver.setColUpper(c, std::floor(v));
         }
+        const Clock::time_point r0 = Clock::now();
+        clp->setMaximumIterations(3 * good_iterations);
         resolve_lp(solver, seconds());
+        clp->setMaximumIterations(max_iterations0);
+        if (log.enabled(sdk::LogLevel::debug))
+          log.debug("planner: dive: " + std::to_string(frac.size()) + " fractional, rounded " +
+                    std::to_string(size) + (flip ? " (flipped)" : "") + ": " +
+                    (solver.isProvenOptimal() ? "LP " + fmt("%.3f", solver.getObjValue())
+                                              : std::string("infeasible")) +
+                    ", " + std::to_string(solver.getIterationCount()) + " iterations, " +
+                    fmt("%.3f s", seconds_since(r0)));
         if (solver.isProvenOptimal()) {
           moved = true;
-          batch = std::min<std::size_t>(2 * size, 1024);
+          // Double after a first-try success; after a failure stay at the size that worked.
+          batch =
+              size == std::min(batch, frac.size()) ? std::min<std::size_t>(2 * size, 1024) : size;
+          good_iterations = std::max(500, solver.getIterationCount());
           break;
         }
         // Undo: the bounds and the basis of the last optimal LP (whose solution is xs).
@@ -1291,18 +1309,10 @@ MilpReport solve_fleet_milp_report(const sdk::PlanningInputs& in, const MilpOpti
         std::vector<double> x = fractional_dive(
             solver, m.integers,
             d0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(budget)),
-            rounds);
+            rounds, log);
         rep.dive_s += seconds_since(d0);
         rep.dive_rounds += rounds;
-        if (!x.empty()) {
-          take(arc_schedule(m, x));
-          if (plan.fleet_size <= fleet && flight_count(plan) <= flights_here) {
-            proven = true;
-            how = fleet == fleet_lo ? "meets the LP bounds on fleet and flights"
-                                    : "lower fleets proven infeasible, flights at the LP bound";
-            break;
-          }
-        }
+        if (!x.empty()) take(arc_schedule(m, x));
         if (log.enabled(sdk::LogLevel::info))
           log.info("planner: fractional dive at fleet " + std::to_string(fleet) + ", " +
                    std::to_string(rounds) + " rounds in " + fmt("%.3f s", seconds_since(d0)) +
@@ -1310,6 +1320,12 @@ MilpReport solve_fleet_milp_report(const sdk::PlanningInputs& in, const MilpOpti
                    (x.empty() ? std::string("no schedule")
                               : std::to_string(flight_count(plan)) + " flights (bound " +
                                     std::to_string(flights_here) + ")"));
+        if (!x.empty() && plan.fleet_size <= fleet && flight_count(plan) <= flights_here) {
+          proven = true;
+          how = fleet == fleet_lo ? "meets the LP bounds on fleet and flights"
+                                  : "lower fleets proven infeasible, flights at the LP bound";
+          break;
+        }
         resolve_lp(solver, remaining());
       }
       const bool improve = have && plan.fleet_size == fleet;

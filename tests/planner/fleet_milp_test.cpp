@@ -275,12 +275,13 @@ TEST(FleetMilp, VerifyPlanCatchesBrokenPlans) {
 
 TEST(FleetMilp, PlainAndStrengthenedAgreeOnRandomInstances) {
   int optimal = 0;
-  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
     const int vertiports = 2 + static_cast<int>(seed % 2);
     const sdk::PlanningInputs in = test::random_instance(seed, vertiports, 12, 4, seed % 3 == 0);
     const sdk::Plan strong = solve_fleet_milp(in, options(Formulation::strengthened));
     const sdk::Plan plain = solve_fleet_milp(in, options(Formulation::plain));
-    ASSERT_EQ(strong.status, plain.status) << "seed " << seed << ": " << strong.message << " | " << plain.message;
+    ASSERT_EQ(strong.status, plain.status)
+        << "seed " << seed << ": " << strong.message << " | " << plain.message;
     if (strong.status != sdk::PlanStatus::optimal) continue;
     ++optimal;
     EXPECT_EQ(strong.fleet_size, plain.fleet_size) << "seed " << seed;
@@ -291,7 +292,26 @@ TEST(FleetMilp, PlainAndStrengthenedAgreeOnRandomInstances) {
     expect_valid(in, plain);
     EXPECT_LE(energy_free_fleet_bound(in), strong.fleet_size) << "seed " << seed;
   }
-  EXPECT_GE(optimal, 5);
+  EXPECT_GE(optimal, 10);
+}
+
+// The synthetic paper instance (288 steps, 2 vertiports) at K = 4: the fractional dive at the
+// fleet LP bound finds a schedule with the LP's least number of flights, which is optimal
+// without branching. Both bounds are checked against the returned plan.
+TEST(FleetMilp, PaperInstanceAtFourLevelsIsProvenOptimalAtTheLpBounds) {
+  test::PaperInstanceOptions o;
+  o.levels = 4;
+  const sdk::PlanningInputs in = test::paper_instance(o);
+  MilpOptions opt = options();
+  opt.time_limit_s = 300.0;
+  const MilpReport r = solve_fleet_milp_report(in, opt);
+  ASSERT_EQ(r.plan.status, sdk::PlanStatus::optimal) << r.plan.message;
+  expect_valid(in, r.plan);
+  EXPECT_TRUE(r.verification.empty());
+  EXPECT_EQ(r.plan.fleet_size, r.fleet_lower_bound);
+  EXPECT_GE(static_cast<double>(r.plan.fleet_size), r.fleet_lp_bound);
+  EXPECT_GE(flights_of(r.plan), r.flights_lower_bound);
+  EXPECT_LE(r.energy_free_bound, r.plan.fleet_size);
 }
 
 // Energy-free, repositioning allowed. A peak of 2 departures at A in step 2 (back in step 4)
@@ -320,10 +340,12 @@ TEST(FleetMilp, TimeLimitOnAHardInstanceIsRespected) {
   opt.time_limit_s = 1.5;
   const auto t0 = std::chrono::steady_clock::now();
   const sdk::Plan plan = solve_fleet_milp(in, opt);
-  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_LT(elapsed, opt.time_limit_s + 2.0);
   EXPECT_LE(plan.solve_s, elapsed + 1e-6);
-  EXPECT_TRUE(plan.status == sdk::PlanStatus::time_limit_no_solution || plan.status == sdk::PlanStatus::feasible)
+  EXPECT_TRUE(plan.status == sdk::PlanStatus::time_limit_no_solution ||
+              plan.status == sdk::PlanStatus::feasible)
       << sdk::to_string(plan.status) << ": " << plan.message;
   EXPECT_NE(plan.message.find("time limit"), std::string::npos) << plan.message;
   if (plan.status == sdk::PlanStatus::feasible) {
@@ -369,17 +391,18 @@ TEST(FleetMilp, SolverMessagesGoToTheLog) {
   struct Sink {
     std::vector<std::string> lines;
   } sink;
-  const sdk::Log log(
-      [](void* ctx, sdk::LogLevel, std::string_view m) { static_cast<Sink*>(ctx)->lines.emplace_back(m); }, &sink,
-      sdk::LogLevel::trace);
+  const sdk::Log log([](void* ctx, sdk::LogLevel,
+                        std::string_view m) { static_cast<Sink*>(ctx)->lines.emplace_back(m); },
+                     &sink, sdk::LogLevel::trace);
   MilpOptions opt = options();
   opt.log_level = 1;
   const sdk::Plan plan = solve_fleet_milp(shuttle(2, 1, {1800.0, 1800.0}), opt, log);
   ASSERT_EQ(plan.status, sdk::PlanStatus::optimal);
   const auto cbc = std::count_if(sink.lines.begin(), sink.lines.end(),
                                  [](const std::string& l) { return l.rfind("cbc: ", 0) == 0; });
-  const auto ours = std::count_if(sink.lines.begin(), sink.lines.end(),
-                                  [](const std::string& l) { return l.rfind("planner: ", 0) == 0; });
+  const auto ours = std::count_if(sink.lines.begin(), sink.lines.end(), [](const std::string& l) {
+    return l.rfind("planner: ", 0) == 0;
+  });
   EXPECT_GT(cbc, 0);
   EXPECT_GT(ours, 0);
 }

@@ -545,7 +545,7 @@ std::vector<double> fractional_dive(OsiClpSolverInterface& solver, const std::ve
           log.debug("planner: dive: " + std::to_string(frac.size()) + " fractional, rounded " +
                     std::to_string(size) + (flip ? " (flipped)" : "") + ": " +
                     (solver.isProvenOptimal() ? "LP " + fmt("%.3f", solver.getObjValue())
-                                              : std::string("infeasible")) +
+                                              : std::string("infeasible or stopped")) +
                     ", " + std::to_string(solver.getIterationCount()) + " iterations, " +
                     fmt("%.3f s", seconds_since(r0)));
         if (solver.isProvenOptimal()) {

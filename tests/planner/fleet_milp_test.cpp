@@ -154,9 +154,9 @@ TEST(FleetMilp, CountingAircraftAcrossTheBoundaryChangesTheFleet) {
 // (0->4) would cost 2 steps per flight, 96 aircraft-steps, a fleet of 4.
 TEST(FleetMilp, NonlinearChargingTopsUpInShortSessions) {
   const sdk::PlanningInputs in = shuttle(4, 1, {1200.0, 2400.0, 3600.0, 7200.0});
-  EXPECT_EQ(charge_steps(in, 0, 2), 1);
-  EXPECT_EQ(charge_steps(in, 0, 3), 2);
-  EXPECT_EQ(charge_steps(in, 0, 4), 4);
+  EXPECT_EQ(in.charge_steps(0, 2), 1);
+  EXPECT_EQ(in.charge_steps(0, 3), 2);
+  EXPECT_EQ(in.charge_steps(0, 4), 4);
   const sdk::Plan plan = solve_fleet_milp(in, options());
   ASSERT_EQ(plan.status, sdk::PlanStatus::optimal) << plan.message;
   EXPECT_EQ(plan.fleet_size, 3);
@@ -357,11 +357,11 @@ TEST(FleetMilp, TimeLimitOnAHardInstanceIsRespected) {
 TEST(FleetMilp, ChargeStepsRoundUpOnce) {
   sdk::PlanningInputs in = test::blank_instance(2, 4, 3, 1, 1, 300.0);
   in.charge_time_s = {200.0, 400.0, std::numeric_limits<double>::infinity()};
-  EXPECT_EQ(charge_steps(in, 0, 1), 1);   // 200 s: at least one step
-  EXPECT_EQ(charge_steps(in, 0, 2), 2);   // 600 s on 300 s steps: exactly 2, not 3
-  EXPECT_EQ(charge_steps(in, 1, 2), 2);   // 400 s
-  EXPECT_EQ(charge_steps(in, 2, 3), -1);  // unreachable
-  EXPECT_EQ(charge_steps(in, 2, 2), -1);
+  EXPECT_EQ(in.charge_steps(0, 1), 1);   // 200 s: at least one step
+  EXPECT_EQ(in.charge_steps(0, 2), 2);   // 600 s on 300 s steps: exactly 2, not 3
+  EXPECT_EQ(in.charge_steps(1, 2), 2);   // 400 s
+  EXPECT_EQ(in.charge_steps(2, 3), -1);  // unreachable
+  EXPECT_EQ(in.charge_steps(2, 2), -1);
 }
 
 TEST(FleetMilp, MalformedInputsAreReportedNotSolved) {

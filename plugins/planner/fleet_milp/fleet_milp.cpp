@@ -74,26 +74,16 @@ struct ChargeTable {
   }
 };
 
-int ceil_steps(double seconds, double step_s) {
-  const double q = seconds / step_s;
-  // A relative epsilon so that 600 s on 300 s steps is 2 steps, not 3 after rounding noise.
-  return std::max(1, static_cast<int>(std::ceil(q - 1e-9 * std::max(1.0, q))));
-}
-
+// d_xy for every pair (sdk::PlanningInputs::charge_steps, the one definition the host shares).
 ChargeTable make_charge_table(const sdk::PlanningInputs& in) {
   ChargeTable table;
   const int L = in.soc_levels + 1;
   table.levels = L;
   table.steps.assign(static_cast<std::size_t>(L) * static_cast<std::size_t>(L), -1);
-  for (int x = 0; x < L; ++x) {
-    double sum = 0.0;
-    for (int y = x + 1; y < L; ++y) {
-      sum += in.charge_time_s[static_cast<std::size_t>(y - 1)];
-      if (!std::isfinite(sum)) break;  // this level and every one above it are unreachable from x
+  for (int x = 0; x < L; ++x)
+    for (int y = x + 1; y < L; ++y)
       table.steps[static_cast<std::size_t>(x) * static_cast<std::size_t>(L) +
-                  static_cast<std::size_t>(y)] = ceil_steps(sum, in.step_s);
-    }
-  }
+                  static_cast<std::size_t>(y)] = in.charge_steps(x, y);
   return table;
 }
 
@@ -404,7 +394,7 @@ Flows compute_flows(const sdk::PlanningInputs& in, const sdk::Plan& plan,
       problem(what + ": count " + std::to_string(c.count) + " < 1");
       continue;
     }
-    const int d = charge_steps(in, c.from_level, c.to_level);
+    const int d = in.charge_steps(c.from_level, c.to_level);
     if (d < 0) {
       problem(what + ": target level unreachable (a charge time is not finite)");
       continue;
@@ -678,17 +668,6 @@ double energy_free_lp(const sdk::PlanningInputs& in) {
 
 const char* to_string(Formulation f) {
   return f == Formulation::plain ? "plain" : "strengthened";
-}
-
-int charge_steps(const sdk::PlanningInputs& in, int from_level, int to_level) {
-  if (from_level < 0 || to_level > in.soc_levels || from_level >= to_level ||
-      static_cast<int>(in.charge_time_s.size()) < in.soc_levels || !(in.step_s > 0.0))
-    return -1;
-  double sum = 0.0;
-  for (int k = from_level + 1; k <= to_level; ++k)
-    sum += in.charge_time_s[static_cast<std::size_t>(k - 1)];
-  if (!std::isfinite(sum)) return -1;
-  return ceil_steps(sum, in.step_s);
 }
 
 std::vector<std::string> check_inputs(const sdk::PlanningInputs& in) {

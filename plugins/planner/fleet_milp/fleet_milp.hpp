@@ -103,10 +103,6 @@ std::vector<std::string> check_inputs(const sdk::PlanningInputs& inputs);
 std::vector<std::string> structural_infeasibilities(const sdk::PlanningInputs& inputs,
                                                     bool forbid_below_reserve = true);
 
-// Steps a session from level x to level y > x occupies: max(1, ceil(Σ_{k=x+1..y} γ_k / Δt));
-// -1 when some γ_k on the way is not finite (the level is unreachable).
-int charge_steps(const sdk::PlanningInputs& inputs, int from_level, int to_level);
-
 // The energy-free relaxation: the smallest fleet that flies the demanded flights (repositioning
 // flights allowed, flight times τ, energy ignored). A min-cost circulation on the time-expanded
 // (vertiport, step) network, solved exactly (its LP is integral); a valid lower bound on the

@@ -30,6 +30,15 @@ fleet:
   initial_soc: 100 %
   placement: {A: 16, B: 16}
 
+# The fleet planner's grid: `vertisim plan`, and runs with dispatch.optimized (which size the fleet
+# by the plan instead of `fleet`). The paper plans on 32 levels of 2.5 %; at 32 levels the planner
+# does not yet find this day's plan within minutes on two cores (docs/optimizer.md), so this
+# scenario plans on 8 levels of 10 % (about 5 s).
+planning:
+  step: 5 min
+  soc_levels: 8
+  max_wait: 5 min
+
 plugins:
   wind:
     plugin: wind.constant

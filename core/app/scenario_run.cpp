@@ -180,7 +180,16 @@ sdk::PlanningInputs planning_inputs(const config::Scenario& scenario, ScenarioPl
                                     const std::vector<sdk::PassengerRequest>& passengers) {
   planning::PlanningGrid grid;
   grid.step_s = scenario.planning.step_s;
-  grid.steps = static_cast<int>(std::round(scenario.horizon_s / grid.step_s));
+  const double steps = scenario.horizon_s / grid.step_s;
+  // Checked here, not when the scenario is read: only planning needs the horizon on the grid.
+  if (std::abs(steps - std::round(steps)) > 1e-9 || std::round(steps) < 1) {
+    throw sdk::ParamError({scenario.source_file.string(), 0, 0}, "planning.step",
+                          "the horizon (" + std::to_string(scenario.horizon_s) +
+                              " s) is not a whole number (>= 1) of planning steps of " +
+                              std::to_string(grid.step_s) + " s",
+                          "set planning.step to a divisor of the horizon, e.g. 5 min for 24 h");
+  }
+  grid.steps = static_cast<int>(std::round(steps));
   grid.soc_levels = scenario.planning.soc_levels;
   // On the ground around each flight: boarding and taxi out, taxi in and deboarding.
   grid.before_flight_s = scenario.operations.boarding_s + scenario.operations.taxi_out_s;
@@ -269,15 +278,16 @@ RunReport run_scenario(const config::Scenario& scenario, ScenarioPlugins& plugin
     // The plan sizes and places the fleet: its state at step 0, each aircraft at its level.
     auto plan = std::make_shared<const sdk::RunPlan>(
         obtain_plan(scenario, plugins, planning_inputs(scenario, plugins, inputs.passengers)));
+    inputs.fleet.aircraft.emplace();
     for (const sdk::StartingAircraft& a : sdk::fleet_at_start(*plan))
-      inputs.fleet.aircraft.push_back({a.vertiport, plan->inputs.soc_of_level(a.soc_level)});
+      inputs.fleet.aircraft->push_back({a.vertiport, plan->inputs.soc_of_level(a.soc_level)});
     spdlog::info("fleet of {} aircraft from the plan (scenario fleet.size {} not used)",
-                 inputs.fleet.aircraft.size(), scenario.fleet.size);
+                 inputs.fleet.aircraft->size(), scenario.fleet.size);
     inputs.plan = plan;
     report.plan = plan;
   }
-  report.fleet = inputs.fleet.aircraft.empty() ? scenario.fleet.size
-                                               : static_cast<int>(inputs.fleet.aircraft.size());
+  report.fleet =
+      inputs.fleet.aircraft ? static_cast<int>(inputs.fleet.aircraft->size()) : scenario.fleet.size;
 
   if (outputs) {
     std::error_code ec;

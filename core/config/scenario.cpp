@@ -360,7 +360,7 @@ void read_planning(const Params& root, const fs::path& base_dir, Scenario& s) {
   accept_keys(*planning, {"step", "soc_levels", "max_wait", "plan"});
   s.planning.step_s = planning->quantity("step", "5 min", {1.0, kInf});
   const double steps = s.horizon_s / s.planning.step_s;
-  if (std::abs(steps - std::round(steps)) > 1e-9) {
+  if (std::abs(steps - std::round(steps)) > 1e-9 || std::round(steps) < 1) {
     planning->fail("step",
                    "the horizon (" + std::to_string(s.horizon_s) +
                        " s) is not a whole number of steps of " +

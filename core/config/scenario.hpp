@@ -48,9 +48,10 @@
 //     step: 5 min                time step, a whole fraction of the horizon
 //     soc_levels: 32             SoC levels above the reserve (integer >= 1)
 //     max_wait: 5 min            the first passenger of a flight waits at most this long
-//     plan: out/plan             optional: a folder written by `vertisim plan` (its plan.json),
-//                                relative to the scenario file's folder; the run flies that plan
-//                                instead of solving one
+//     plan: ../out/x/plan        optional: a folder written by `vertisim plan` (its plan.json),
+//                                relative to the scenario file's folder (`vertisim plan` writes
+//                                to <outputs.dir>/plan, relative to the working directory); the
+//                                run flies that plan instead of solving one
 //   flight_profile: {...}        optional: the seven-phase profile (docs/flight-model.md); read
 //                                by the flight engine, which rejects unknown keys
 //   plugins:                     required

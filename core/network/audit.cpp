@@ -20,11 +20,10 @@ AuditResult DaySimulation::audit() const {
   const auto name = [](const AircraftAgent& a) { return "aircraft " + std::to_string(a.id); };
 
   // ---- aircraft: each exactly once, on the ground at one vertiport or in the air.
-  const long long fleet =
-      inputs_.fleet.aircraft.empty()
-          ? std::accumulate(inputs_.fleet.aircraft_per_vertiport.begin(),
-                            inputs_.fleet.aircraft_per_vertiport.end(), 0LL)
-          : static_cast<long long>(inputs_.fleet.aircraft.size());
+  const long long fleet = !inputs_.fleet.aircraft
+                              ? std::accumulate(inputs_.fleet.aircraft_per_vertiport.begin(),
+                                                inputs_.fleet.aircraft_per_vertiport.end(), 0LL)
+                              : static_cast<long long>(inputs_.fleet.aircraft->size());
   if (static_cast<long long>(aircraft_.size()) != fleet) {
     fail("aircraft not conserved: fleet " + std::to_string(fleet) + ", simulated " +
          std::to_string(aircraft_.size()));

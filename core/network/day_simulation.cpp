@@ -81,8 +81,9 @@ DaySimulation::DaySimulation(DayInputs inputs, sdk::DispatchPolicy& dispatch,
                              inputs_.operations.arrivals_first);
   }
   queues_.resize(n * n);
-  std::vector<FleetPlacement::Aircraft> fleet = inputs_.fleet.aircraft;
-  if (fleet.empty()) {
+  std::vector<FleetPlacement::Aircraft> fleet =
+      inputs_.fleet.aircraft.value_or(std::vector<FleetPlacement::Aircraft>{});
+  if (!inputs_.fleet.aircraft) {
     for (std::size_t v = 0; v < inputs_.fleet.aircraft_per_vertiport.size(); ++v) {
       const int count = inputs_.fleet.aircraft_per_vertiport[v];
       if (count < 0) throw std::invalid_argument("DaySimulation: negative aircraft count");

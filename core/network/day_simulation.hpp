@@ -35,6 +35,7 @@
 #include <cstdint>
 #include <deque>
 #include <memory>
+#include <optional>
 #include <set>
 #include <span>
 #include <string>
@@ -63,13 +64,13 @@ struct OperationsSpec {
 struct FleetPlacement {
   std::vector<int> aircraft_per_vertiport;  // index = vertiport
   double initial_soc = 1.0;
-  // When not empty: one (vertiport, SoC) per aircraft, in id order, replacing the two above
-  // (a plan's starting state).
+  // When set: one (vertiport, SoC) per aircraft, in id order, replacing the two above (a plan's
+  // starting state; it may be empty).
   struct Aircraft {
     int vertiport = 0;
     double soc = 1.0;
   };
-  std::vector<Aircraft> aircraft;
+  std::optional<std::vector<Aircraft>> aircraft;
 };
 
 // Receives the rows of the run's tables (see DaySimulation::tables()). May be null: then no

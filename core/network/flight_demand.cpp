@@ -94,7 +94,7 @@ std::vector<int> aggregate_flight_demand(const std::vector<sdk::PassengerRequest
     for (int& m : f.members) m = original[static_cast<std::size_t>(m)];
     // The first step that starts at or after the flight is formed: the plan boards at the
     // start of a step, and every passenger of the flight is there by then. A flight formed in
-    // the last step goes to step 0 of the periodic day (the next day's first departures).
+    // the last step or later goes to the periodic day's next steps (the next day's first).
     auto t = static_cast<long long>(std::ceil(f.formed_s / step_s - 1e-9));
     if (t >= steps) t %= steps;
     ++demand[(static_cast<std::size_t>(f.origin) * n + static_cast<std::size_t>(f.destination)) *

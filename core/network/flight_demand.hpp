@@ -40,10 +40,10 @@ std::vector<FormedFlight> form_flights(const std::vector<sdk::PassengerRequest>&
 // ((t - 1) · step_s, t · step_s] (t = ceil(formed_s / step_s)), flattened as
 // (i * vertiports + j) * steps + t (sdk::PlanningInputs::index). Rounding up keeps the plan
 // honest: a planned departure never leaves before its passengers are there. A flight formed
-// after the start of the last step counts in step 0 of the periodic day (the next day's first
-// departures carry it). Requests arriving outside [0, steps * step_s) are ignored. Throws
-// std::invalid_argument for vertiports < 1, steps < 1,
-// step_s <= 0 and the form_flights() errors.
+// after the start of the last step (or after the end of the day, as the maximum wait allows)
+// counts in step t mod steps of the periodic day: the next day's first departures carry it.
+// Requests arriving outside [0, steps * step_s) are ignored. Throws std::invalid_argument for
+// vertiports < 1, steps < 1, step_s <= 0 and the form_flights() errors.
 std::vector<int> aggregate_flight_demand(const std::vector<sdk::PassengerRequest>& requests,
                                          int vertiports, int steps, double step_s, int seats,
                                          double max_wait_s);

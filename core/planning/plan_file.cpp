@@ -88,6 +88,14 @@ sdk::PlanningInputs read_inputs(const sdk::Params& p) {
   const long long cells = static_cast<long long>(in.vertiports) * in.vertiports * in.steps;
   in.flight_demand = ints(p, "flight_demand", cells, 0, 1e9);
   in.flight_steps = ints(p, "flight_steps", cells, 0, 1e9);
+  for (int i = 0; i < in.vertiports; ++i)
+    for (int j = 0; j < in.vertiports; ++j)
+      for (int t = 0; t < in.steps && i != j; ++t)
+        if (in.flight_steps[in.index(i, j, t)] < 1)
+          p.fail("flight_steps",
+                 "entry " + std::to_string(in.index(i, j, t)) +
+                     " (a flight between two vertiports) is 0",
+                 "a flight takes at least one step");
   in.flight_levels = ints(p, "flight_levels", cells, 0, 1e9);
   in.charge_time_s = p.numbers("charge_time_s");
   if (static_cast<int>(in.charge_time_s.size()) != in.soc_levels) {
@@ -95,7 +103,8 @@ sdk::PlanningInputs read_inputs(const sdk::Params& p) {
                                 " entries, expected soc_levels = " + std::to_string(in.soc_levels));
   }
   for (double g : in.charge_time_s)
-    if (!(g >= 0.0)) p.fail("charge_time_s", "every charge time must be >= 0 s");
+    if (!(g >= 0.0) || !std::isfinite(g))
+      p.fail("charge_time_s", "every charge time must be a finite number of seconds >= 0");
   in.chargers = ints(p, "chargers", in.vertiports, -1, 1e9);
   return in;
 }
@@ -203,10 +212,27 @@ sdk::RunPlan read_plan_json(const std::filesystem::path& file,
     }
   }
   p.check_no_unknown_keys();
-  if (static_cast<int>(sdk::fleet_at_start(run).size()) != plan.fleet_size) {
+  // The aircraft at step 0, counted before sdk::fleet_at_start() lists them one by one.
+  long long at_start = 0;
+  for (int n : plan.initial_idle) at_start += n;
+  for (const auto& f : plan.flights)
+    if (f.departure_step +
+            run.inputs.flight_steps[run.inputs.index(f.origin, f.destination, f.departure_step)] >=
+        run.inputs.steps)
+      at_start += f.count;
+  for (const auto& c : plan.charges) {
+    const int d = run.inputs.charge_steps(c.from_level, c.to_level);
+    if (d < 0) {
+      p.child("charges").fail("to_level", "a charge session from level " +
+                                              std::to_string(c.from_level) + " to " +
+                                              std::to_string(c.to_level) + " never ends");
+    }
+    if (c.start_step + d >= run.inputs.steps) at_start += c.count;
+  }
+  if (at_start != plan.fleet_size) {
     p.fail("fleet_size", "is " + std::to_string(plan.fleet_size) +
-                             ", but the plan's state at step 0 holds " +
-                             std::to_string(sdk::fleet_at_start(run).size()) + " aircraft");
+                             ", but the plan's state at step 0 holds " + std::to_string(at_start) +
+                             " aircraft");
   }
   return run;
 }

@@ -15,6 +15,7 @@ int PlanningInputs::charge_steps(int from_level, int to_level) const {
     sum += charge_time_s[static_cast<std::size_t>(k - 1)];
   if (!std::isfinite(sum)) return -1;
   const double q = sum / step_s;
+  if (!(q < 1e9)) return -1;  // beyond any day: unreachable in practice, and no int overflow
   // A relative epsilon so that 600 s on 300 s steps is 2 steps, not 3 after rounding noise.
   return std::max(1, static_cast<int>(std::ceil(q - 1e-9 * std::max(1.0, q))));
 }

@@ -37,15 +37,25 @@ std::shared_ptr<sdk::RunPlan> plan_on_grid() {
   in.charge_time_s.assign(4, 200.0);
   in.chargers = {2, 2};
   run->plan.status = sdk::PlanStatus::optimal;
+  run->plan.initial_idle.assign(2 * 5, 0);
   return run;
+}
+
+// Marks one aircraft idle at step 0 at (vertiport, level) in the plan, and places it so.
+void start_at(sdk::RunPlan& run, DayInputs& in, int vertiport, int level) {
+  ++run.plan
+        .initial_idle[static_cast<std::size_t>(vertiport * (run.inputs.soc_levels + 1) + level)];
+  ++run.plan.fleet_size;
+  if (!in.fleet.aircraft) in.fleet.aircraft.emplace();
+  in.fleet.aircraft->push_back({vertiport, run.inputs.soc_of_level(level)});
 }
 
 DayResult fly(DayInputs in, OptimizedDispatch& policy, Rows& rows,
               const PhasedFlight& flight = {}) {
   FlatCharger charger(315e3);
   test::configure(policy, test::params_map(), 1, sdk::ScenarioInfo{"t", "", 1, 0, in.horizon_s});
-  DaySimulation day(std::move(in), policy, "dispatch.optimized", charger, "c",
-                    flight.calculator(), &rows);
+  DaySimulation day(std::move(in), policy, "dispatch.optimized", charger, "c", flight.calculator(),
+                    &rows);
   DayResult r = day.run();
   EXPECT_TRUE(r.audit.passed) << r.audit.failures.front();
   return r;
@@ -53,11 +63,11 @@ DayResult fly(DayInputs in, OptimizedDispatch& policy, Rows& rows,
 
 TEST(Optimized, BestFitLeavesTheFullAircraftForTheFlightThatNeedsItAndHoldsUntilItsTime) {
   auto run = plan_on_grid();
-  run->plan.fleet_size = 2;
   run->plan.flights = {{0, 1, 1, 3, 1},   // A -> B at 600 s, level 3 (SoC >= 80 %)
                        {0, 1, 2, 4, 1}};  // A -> B at 1200 s, level 4 (SoC 100 %)
   DayInputs in = two_vertiports(0, 0);
-  in.fleet.aircraft = {{0, 1.0}, {0, 0.8}};
+  start_at(*run, in, 0, 4);  // aircraft 0: full
+  start_at(*run, in, 0, 3);  // aircraft 1: 80 %
   in.passengers = {{0, 0, 1}, {10, 0, 1}, {20, 0, 1}, {30, 0, 1}, {700, 0, 1}};
   in.plan = run;
   OptimizedDispatch policy;
@@ -78,16 +88,18 @@ TEST(Optimized, BestFitLeavesTheFullAircraftForTheFlightThatNeedsItAndHoldsUntil
   EXPECT_EQ(metric(r, "plan.flights.flown"), 2.0);
   EXPECT_EQ(metric(r, "plan.flight_delay_s.max"), 0.0);
   EXPECT_EQ(metric(r, "plan.late_flights"), 0.0);
+  EXPECT_EQ(metric(r, "plan.tasks_without_rotation"), 0.0);
 }
 
 TEST(Optimized, BehindPlanAFlightLeavesAsSoonAsAnEligibleAircraftIsIdleThere) {
   auto run = plan_on_grid();
-  run->plan.fleet_size = 1;
-  // The return is planned at 2400 s, but the aircraft is idle at B only after boarding, taxi,
-  // the 1860 s flight, taxi and deboarding: about 2760 s.
+  // The plan has the first flight take 3 steps (τ), so the return is planned at 2400 s; but
+  // the aircraft is idle at B only after boarding, taxi, the 1860 s flight, taxi and
+  // deboarding: about 2760 s.
+  run->inputs.flight_steps[run->inputs.index(0, 1, 1)] = 3;
   run->plan.flights = {{0, 1, 1, 4, 1}, {1, 0, 4, 1, 1}};
   DayInputs in = two_vertiports(0, 0);
-  in.fleet.aircraft = {{0, 1.0}};
+  start_at(*run, in, 0, 4);
   in.passengers = {{0, 0, 1}, {100, 1, 0}};
   in.plan = run;
   OptimizedDispatch policy;
@@ -107,16 +119,16 @@ TEST(Optimized, BehindPlanAFlightLeavesAsSoonAsAnEligibleAircraftIsIdleThere) {
     if (str(p, kP, "origin") == "B") boarded_b = num(p, kP, "boarded_s");
   EXPECT_DOUBLE_EQ(boarded_b, 2400.0 + delay);
   EXPECT_EQ(metric(r, "passengers.unserved"), 0.0);
+  EXPECT_EQ(metric(r, "plan.tasks_without_rotation"), 0.0);
 }
 
 TEST(Optimized, ChargesToThePlannedLevelAndSkipsASessionNoLongerNeeded) {
   auto run = plan_on_grid();
-  run->plan.fleet_size = 1;
   run->plan.charges = {{0, 0, 1, 4, 1},   // at 0 s: 40 % -> 100 %
                        {0, 1, 1, 4, 1}};  // at 600 s: the aircraft is busy, then already full
   run->plan.flights = {{0, 1, 3, 4, 1}};  // A -> B at 1800 s needs the full battery
   DayInputs in = two_vertiports(0, 0);
-  in.fleet.aircraft = {{0, 0.4}};
+  start_at(*run, in, 0, 1);  // 40 %
   in.passengers = {{1000, 0, 1}};
   in.plan = run;
   OptimizedDispatch policy;
@@ -130,6 +142,7 @@ TEST(Optimized, ChargesToThePlannedLevelAndSkipsASessionNoLongerNeeded) {
   EXPECT_EQ(metric(r, "plan.flights.flown"), 1.0);
   EXPECT_EQ(metric(r, "plan.flight_delay_s.max"), 0.0);
   EXPECT_EQ(metric(r, "passengers.unserved"), 0.0);
+  EXPECT_EQ(metric(r, "plan.tasks_without_rotation"), 0.0);
 }
 
 TEST(Optimized, WithoutAPlanTheRunFailsWithTheReason) {

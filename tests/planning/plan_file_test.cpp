@@ -76,6 +76,17 @@ TEST(PlanFile, FleetAtStartCountsIdleAircraftAndArcsAcrossTheCut) {
   EXPECT_EQ(fleet[2].available_step, 1);
 }
 
+TEST(PlanFile, TheFullLevelIsExactlyAFullBattery) {
+  sdk::PlanningInputs in;
+  in.reserve_soc = 0.2;
+  for (int k : {8, 11, 22, 32, 44}) {
+    in.soc_levels = k;
+    in.level_soc = (1.0 - in.reserve_soc) / k;
+    EXPECT_EQ(in.soc_of_level(k), 1.0) << k;  // 0.2 + 11 * (0.8 / 11) rounds above 1
+    EXPECT_LT(in.soc_of_level(k - 1), 1.0) << k;
+  }
+}
+
 TEST(PlanFile, RoundTripKeepsEveryField) {
   const sdk::RunPlan run = small_plan();
   const fs::path file = write("round-trip.json", to_json(run));

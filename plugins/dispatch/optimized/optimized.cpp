@@ -34,8 +34,7 @@ void OptimizedDispatch::configure(const sdk::PluginContext& context) {
 
 void OptimizedDispatch::build_tasks(const sdk::RunPlan& run) {
   const sdk::PlanningInputs& in = run.inputs;
-  reserve_soc_ = in.reserve_soc;
-  level_soc_ = in.level_soc;
+  grid_ = in;
   fleet_ = run.plan.fleet_size;
   tasks_.clear();
   for (const sdk::PlannedFlight& f : run.plan.flights) {
@@ -178,19 +177,21 @@ void OptimizedDispatch::serve(const sdk::NetworkView& view, sdk::CommandSink& co
   for (std::size_t q = first_open_; q < tasks_.size() && tasks_[q].due_s <= now + kTimeEps; ++q) {
     Task& t = tasks_[q];
     if (t.done || t.skipped) continue;
-    const double need = reserve_soc_ + t.level * level_soc_ - kSocEps;
-    const double target = reserve_soc_ + t.to_level * level_soc_;
+    const double need = grid_.soc_of_level(t.level) - kSocEps;
+    const double target = grid_.soc_of_level(t.to_level);
     if (t.flight && t.next_day && view.waiting_passengers(t.vertiport, t.destination) == 0) {
       t.skipped = true;  // nobody carried over: the next day's flight is not needed
       continue;
     }
     // Its own aircraft when it is idle there; without a rotation, the best eligible one.
-    bool eligible = false;
+    bool holds_target = false;
     for (Idle& a : idle) {
       if (a.used || a.vertiport != t.vertiport) continue;
       if (t.aircraft >= 0 ? a.id != t.aircraft : a.soc < need) continue;
-      eligible = true;
-      if (!t.flight && a.soc >= target - kSocEps) continue;  // holds the planned SoC already
+      if (!t.flight && a.soc >= target - kSocEps) {
+        holds_target = true;  // holds the planned SoC already
+        continue;
+      }
       const sdk::CommandResult r =
           t.flight ? commands.fly({a.id, t.destination, seats}) : commands.charge({a.id, target});
       if (!r) {
@@ -206,8 +207,9 @@ void OptimizedDispatch::serve(const sdk::NetworkView& view, sdk::CommandSink& co
       t.commanded_s = now;
       break;
     }
-    // A charge whose aircraft (every eligible one) already holds the target is not needed.
-    if (!t.flight && !t.done && eligible) t.skipped = true;
+    // A charge whose aircraft (without a rotation: an eligible one) already holds the target
+    // is not needed; a refused one stays pending.
+    if (!t.flight && !t.done && holds_target) t.skipped = true;
   }
 }
 

@@ -11,11 +11,12 @@
 // aircraft (its plan state: vertiport, level, step from which it is available; the fleet starts
 // in sdk::fleet_at_start(), which is how the host placed it). Each task of step t at vertiport i
 // and level k takes a token at (i, k) available by t (the lowest aircraft id among several; the
-// lowest level above k when none has exactly k); the plan's flow balance guarantees one exists,
-// so every aircraft gets its own rotation: the flights and charges it flies, in order. A flight
-// moves its token to (j, k - kappa, t + tau), a charge to (i, y, t + d). Real aircraft are never
-// worse off than their tokens while the day runs to plan: tau, kappa and d are rounded up, a
-// flight uses at most kappa levels and a charge stops at exactly level y's SoC.
+// lowest level above k when none has exactly k). For a plan whose flows balance (every plan of
+// planner.fleet_milp is verified so) one always exists, and every aircraft gets its own rotation:
+// the flights and charges it flies, in order. A flight moves its token to (j, k - kappa, t + tau),
+// a charge to (i, y, t + d). Real aircraft are never worse off than their tokens while the day runs
+// to plan: tau, kappa and d are rounded up, a flight uses at most kappa levels and a charge stops
+// at exactly level y's SoC.
 //
 // Assignment. At a task's due time (a wake_at per step with tasks) and whenever an aircraft
 // becomes idle, every due task whose aircraft is idle at the task's vertiport is commanded. A
@@ -87,8 +88,7 @@ class OptimizedDispatch final : public sdk::DispatchPolicy {
   sdk::Log log_;
   bool started_ = false;
   int fleet_ = 0;
-  double reserve_soc_ = 0.0;
-  double level_soc_ = 0.0;
+  sdk::PlanningInputs grid_;    // the plan's grid: levels and their SoC
   std::vector<Task> tasks_;     // sorted by (due, flight first, level descending)
   std::size_t first_open_ = 0;  // tasks before it are all done or skipped
   std::int64_t rejected_ = 0;

@@ -137,7 +137,8 @@ class VERTISIM_SDK_EXPORT DispatchPolicy : public Plugin {
   // True: the host solves (or loads) a fleet plan before the run, sizes and places the fleet
   // by it and offers it through NetworkView::plan().
   virtual bool needs_plan() const { return false; }
-  // The policy's own figures, appended to the run summary after the run ("plan.delay_s.p95").
+  // The policy's own figures, appended to the run summary after the run
+  // ("plan.flight_delay_s.p95").
   virtual std::vector<Metric> metrics() const { return {}; }
 };
 

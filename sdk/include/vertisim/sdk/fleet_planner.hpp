@@ -33,8 +33,9 @@ struct PlanningInputs {
   std::vector<double> charge_time_s;
   std::vector<int> chargers;  // per vertiport; a negative value means no limit
 
-  // SoC of level k, as a fraction of capacity.
-  double soc_of_level(int k) const { return reserve_soc + k * level_soc; }
+  // SoC of level k, as a fraction of capacity; exactly 1 at level soc_levels (the sum
+  // reserve + K · level_soc may round above 1).
+  double soc_of_level(int k) const { return k >= soc_levels ? 1.0 : reserve_soc + k * level_soc; }
   // Steps a charge session from level x to level y > x occupies:
   // max(1, ceil(Σ_{k=x+1..y} γ_k / step_s)); -1 when a γ_k on the way is not finite.
   int charge_steps(int from_level, int to_level) const;

@@ -314,6 +314,24 @@ TEST(FleetMilp, PaperInstanceAtFourLevelsIsProvenOptimalAtTheLpBounds) {
   EXPECT_LE(r.energy_free_bound, r.plan.fleet_size);
 }
 
+// With two vertiports the solver rounds its flights bound up to an even number: over a periodic
+// day each vertiport sees as many departures as arrivals. Checked on the plans themselves (as
+// many flights each way) and on the bound (even).
+TEST(FleetMilp, TwoVertiportsFlyAsManyFlightsEachWay) {
+  int checked = 0;
+  for (std::uint64_t seed = 1; seed <= 12; seed += 2) {
+    const sdk::PlanningInputs in = test::random_instance(seed, 2, 12, 4, seed % 3 == 0);
+    const MilpReport r = solve_fleet_milp_report(in, options());
+    if (r.plan.status != sdk::PlanStatus::optimal) continue;
+    ++checked;
+    long long each_way[2] = {0, 0};
+    for (const sdk::PlannedFlight& f : r.plan.flights) each_way[f.origin] += f.count;
+    EXPECT_EQ(each_way[0], each_way[1]) << "seed " << seed;
+    EXPECT_EQ(r.flights_lower_bound % 2, 0) << "seed " << seed;
+  }
+  EXPECT_GE(checked, 5);
+}
+
 // Energy-free, repositioning allowed. A peak of 2 departures at A in step 2 (back in step 4)
 // and one at B in step 8 (back in step 10): without repositioning A and B each need 2 aircraft
 // of their own (deficit count 4); two aircraft serve both peaks by repositioning in between.

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <mutex>
@@ -28,6 +29,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// The dive's end game: at most this many fractional columns, at most this long per attempt.
+constexpr std::size_t kEndGameColumns = 600;
+constexpr double kEndGameSeconds = 20.0;
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -476,10 +480,16 @@ void resolve_lp(OsiClpSolverInterface& solver, double seconds, bool dual = false
 // dual simplex, the usual choice after bound changes, is 5-20x slower here) and repeats until
 // the LP solution is integral. The batch doubles after a success. A batch that makes the LP
 // infeasible is undone and retried at half the size; a single column is then tried the other way
-// round. Returns the integral solution, or an empty vector. The column bounds are restored on
-// return.
+// round. Once few columns are fractional (where rounding tends to fail batch after batch), the
+// end game hands the neighbourhood of the LP point to `search` (branch and cut with every
+// integral column fixed and every fractional one between its floor and ceiling): a small MIP
+// that is solved, or found empty, in seconds. Returns the integral solution, or an empty vector.
+// The column bounds are restored on return.
+using NeighbourhoodSearch = std::function<std::vector<double>(double seconds)>;
+
 std::vector<double> fractional_dive(OsiClpSolverInterface& solver, const std::vector<int>& integers,
-                                    Clock::time_point deadline, int& rounds, const sdk::Log& log) {
+                                    Clock::time_point deadline, int& rounds,
+                                    const NeighbourhoodSearch& search, const sdk::Log& log) {
   const int n = solver.getNumCols();
   const std::vector<double> lb0(solver.getColLower(), solver.getColLower() + n);
   const std::vector<double> ub0(solver.getColUpper(), solver.getColUpper() + n);
@@ -496,6 +506,7 @@ std::vector<double> fractional_dive(OsiClpSolverInterface& solver, const std::ve
     double lb, ub;  // previous bounds
   };
   rounds = 0;
+  std::size_t end_game_at = std::numeric_limits<std::size_t>::max();
   bool optimal = solver.isProvenOptimal();
   while (Clock::now() < deadline && optimal) {
     ++rounds;
@@ -508,6 +519,27 @@ std::vector<double> fractional_dive(OsiClpSolverInterface& solver, const std::ve
     if (frac.empty()) {
       result.assign(x, x + n);
       break;
+    }
+    if (search && frac.size() <= kEndGameColumns && 2 * frac.size() <= end_game_at) {
+      end_game_at = frac.size();
+      std::vector<Change> changes;
+      for (int c : integers) {
+        const double lo = std::floor(x[c] + 1e-6), hi = std::ceil(x[c] - 1e-6);
+        changes.push_back({c, solver.getColLower()[c], solver.getColUpper()[c]});
+        solver.setColBounds(c, std::max(lo, changes.back().lb), std::min(hi, changes.back().ub));
+      }
+      const Clock::time_point s0 = Clock::now();
+      std::vector<double> found = search(std::min(seconds(), kEndGameSeconds));
+      for (const Change& ch : changes) solver.setColBounds(ch.col, ch.lb, ch.ub);
+      if (log.enabled(sdk::LogLevel::debug))
+        log.debug("planner: dive: neighbourhood of " + std::to_string(frac.size()) +
+                  " fractional columns: " + (found.empty() ? "no schedule" : "a schedule") +
+                  " in " + fmt("%.3f s", seconds_since(s0)));
+      if (!found.empty()) {
+        result = std::move(found);
+        break;
+      }
+      x = solver.getColSolution();
     }
     std::sort(frac.begin(), frac.end());
     const std::vector<double> xs(x, x + n);
@@ -1082,6 +1114,15 @@ Stage run_arc_cbc(ArcModel& a, const MilpOptions& opt, CbcLogHandler& handler, d
   return st;
 }
 
+// The least number of flights of a schedule whose flights LP (or branch-and-cut bound) is `lp`:
+// its ceiling, with a tolerance for CLP's and CBC's. With two vertiports the number is even:
+// over a periodic day each vertiport sees as many departures as arrivals (sum its flow balance
+// over the day), so there are as many flights A -> B as B -> A.
+long long flights_at_least(const sdk::PlanningInputs& in, double lp) {
+  const auto n = static_cast<long long>(std::ceil(lp - 1e-4 * std::max(1.0, std::fabs(lp))));
+  return in.vertiports == 2 && n % 2 != 0 ? n + 1 : n;
+}
+
 }  // namespace
 
 MilpReport solve_fleet_milp_report(const sdk::PlanningInputs& in, const MilpOptions& opt,
@@ -1228,9 +1269,10 @@ MilpReport solve_fleet_milp_report(const sdk::PlanningInputs& in, const MilpOpti
     long long flights_lo = 0;
     if (solver.isProvenOptimal()) {
       const double n = solver.getObjValue();
-      flights_lo = static_cast<long long>(std::ceil(n - 1e-4 * std::max(1.0, n)));
+      flights_lo = flights_at_least(in, n);
     }
-    flights_lo = std::max(flights_lo, arc.bm.demanded_flights);
+    flights_lo =
+        std::max(flights_lo, flights_at_least(in, static_cast<double>(arc.bm.demanded_flights)));
     rep.flights_lower_bound = flights_lo;
     bound = std::max(bound, fleet_lo + alpha * static_cast<double>(flights_lo));
     rep.lp_s += seconds_since(lp0);
@@ -1273,24 +1315,45 @@ MilpReport solve_fleet_milp_report(const sdk::PlanningInputs& in, const MilpOpti
         continue;
       }
       // The flights LP at this fleet bounds the flights of every schedule with this fleet.
-      long long flights_here = arc.bm.demanded_flights;
-      if (solver.isProvenOptimal()) {
-        const double nlp = solver.getObjValue();
-        flights_here = std::max(flights_here,
-                                static_cast<long long>(std::ceil(nlp - 1e-4 * std::max(1.0, nlp))));
-      }
+      long long flights_here = flights_at_least(in, static_cast<double>(arc.bm.demanded_flights));
+      if (solver.isProvenOptimal())
+        flights_here = std::max(flights_here, flights_at_least(in, solver.getObjValue()));
       if (fleet == fleet_lo) flights_here = std::max(flights_here, flights_lo);
       // Primal heuristic: a schedule meeting the flights bound is optimal without branching.
       if (solver.isProvenOptimal() && remaining() > 0.0) {
+        // The dive looks for a schedule with at most flights_here flights. With N_F and d the
+        // flights LP optimum and its reduced costs, every such schedule has Σ d_j x_j <=
+        // flights_here - N_F, so an integer column with d_j above that is 0 in it: the dive
+        // runs with those columns fixed (its LPs get smaller); CBC gets them back.
+        std::vector<int> dive_fixed;
+        {
+          const double* d = solver.getReducedCost();
+          const double* ub = solver.getColUpper();
+          const double room =
+              std::max(0.0, static_cast<double>(flights_here) - solver.getObjValue()) + 1e-6;
+          for (int c : m.integers)
+            if (c != F && ub[c] > 0.0 && d[c] > room) dive_fixed.push_back(c);
+          for (int c : dive_fixed) solver.setColUpper(c, 0.0);
+          if (log.enabled(sdk::LogLevel::info))
+            log.info("planner: dive at fleet " + std::to_string(fleet) + ": flights LP " +
+                     fmt("%.4f", solver.getObjValue()) + ", reduced costs above " +
+                     fmt("%.4f", room) + " fix " + std::to_string(dive_fixed.size()) +
+                     " more integer columns");
+        }
         const Clock::time_point d0 = Clock::now();
         const double budget = std::min(remaining(), 0.3 * remaining() + 1.0);
         int rounds = 0;
+        const NeighbourhoodSearch search = [&](double seconds) {
+          CbcOutcome r = run_cbc(solver, handler, opt, seconds, 1.0 - 1e-3);
+          return r.has_solution ? std::move(r.solution) : std::vector<double>{};
+        };
         std::vector<double> x = fractional_dive(
             solver, m.integers,
             d0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(budget)),
-            rounds, log);
+            rounds, search, log);
         rep.dive_s += seconds_since(d0);
         rep.dive_rounds += rounds;
+        for (int c : dive_fixed) solver.setColUpper(c, kInf);
         if (!x.empty()) take(arc_schedule(m, x));
         if (log.enabled(sdk::LogLevel::info))
           log.info("planner: fractional dive at fleet " + std::to_string(fleet) + ", " +
@@ -1318,17 +1381,14 @@ MilpReport solve_fleet_milp_report(const sdk::PlanningInputs& in, const MilpOpti
       if (improve && s.kind != Stage::solution) {
         if (s.bound > -1e30)
           bound = std::max(
-              bound,
-              std::min(
-                  plan.objective,
-                  fleet + alpha * std::max<double>(
-                                      std::ceil(s.bound - 1e-4 * std::max(1.0, std::fabs(s.bound))),
-                                      flights_here)));
+              bound, std::min(plan.objective,
+                              fleet + alpha * static_cast<double>(std::max(
+                                                  flights_at_least(in, s.bound), flights_here))));
         break;  // time limit with the dive's incumbent
       }
       if (s.kind == Stage::solution) {
         take(std::move(s.schedule));
-        const double nb = std::ceil(s.bound - 1e-4 * std::max(1.0, std::fabs(s.bound)));
+        const auto nb = static_cast<double>(flights_at_least(in, s.bound));
         bound = std::max(
             bound, std::min(fleet + alpha * std::max<double>(nb, flights_lo), plan.objective));
         if (s.finished && nb >= static_cast<double>(flight_count(plan))) {

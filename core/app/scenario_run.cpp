@@ -191,6 +191,7 @@ sdk::PlanningInputs planning_inputs(const config::Scenario& scenario, ScenarioPl
   }
   grid.steps = static_cast<int>(std::round(steps));
   grid.soc_levels = scenario.planning.soc_levels;
+  grid.limit_parking = scenario.planning.limit_parking;
   // On the ground around each flight: boarding and taxi out, taxi in and deboarding.
   grid.before_flight_s = scenario.operations.boarding_s + scenario.operations.taxi_out_s;
   grid.after_flight_s = scenario.operations.taxi_in_s + scenario.operations.deboarding_s;

@@ -357,7 +357,7 @@ void read_airspace(const Params& root, Scenario& s) {
 void read_planning(const Params& root, const fs::path& base_dir, Scenario& s) {
   const auto planning = root.optional_child("planning");
   if (!planning) return;
-  accept_keys(*planning, {"step", "soc_levels", "max_wait", "plan"});
+  accept_keys(*planning, {"step", "soc_levels", "max_wait", "limit_parking", "plan"});
   s.planning.step_s = planning->quantity("step", "5 min", {1.0, kInf});
   const double steps = s.horizon_s / s.planning.step_s;
   if (std::abs(steps - std::round(steps)) > 1e-9 || std::round(steps) < 1) {
@@ -369,6 +369,7 @@ void read_planning(const Params& root, const fs::path& base_dir, Scenario& s) {
   }
   s.planning.soc_levels = static_cast<int>(planning->integer("soc_levels", 32, {1.0, 1000.0}));
   s.planning.max_wait_s = planning->quantity("max_wait", "5 min", {0.0, kInf});
+  s.planning.limit_parking = planning->boolean("limit_parking", true);
   const std::string plan = planning->string("plan", "");
   if (!plan.empty()) {
     const fs::path p(plan);

@@ -127,6 +127,7 @@ struct PlanningSpec {
   double step_s = 300.0;
   int soc_levels = 32;
   double max_wait_s = 300.0;
+  bool limit_parking = true;       // the plan respects each vertiport's parking_pads
   std::filesystem::path plan_dir;  // absolute; empty: solve at the start of the run
   sdk::SourceMark plan_mark;
 };

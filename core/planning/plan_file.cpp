@@ -106,6 +106,9 @@ sdk::PlanningInputs read_inputs(const sdk::Params& p) {
     if (!(g >= 0.0) || !std::isfinite(g))
       p.fail("charge_time_s", "every charge time must be a finite number of seconds >= 0");
   in.chargers = ints(p, "chargers", in.vertiports, -1, 1e9);
+  // Absent (plans written before the planner knew parking limits) or empty: no limit.
+  if (!p.numbers("parking_pads").empty())
+    in.parking_pads = ints(p, "parking_pads", in.vertiports, -1, 1e9);
   return in;
 }
 
@@ -264,6 +267,20 @@ std::vector<std::string> plan_mismatch(const sdk::PlanningInputs& plan,
   differs("soc_levels", plan.soc_levels, scenario.soc_levels);
   differs("reserve_soc", plan.reserve_soc, scenario.reserve_soc);
   differs("level_soc", plan.level_soc, scenario.level_soc);
+  if (!why.empty()) return why;
+  auto limit = [](const std::vector<int>& v, int i) {
+    const int n = static_cast<std::size_t>(i) < v.size() ? v[static_cast<std::size_t>(i)] : -1;
+    return n < 0 ? std::string("no limit") : std::to_string(n);
+  };
+  for (int i = 0; i < plan.vertiports; ++i) {
+    const std::string& id = ids[static_cast<std::size_t>(i)];
+    if (limit(plan.chargers, i) != limit(scenario.chargers, i))
+      why.push_back("chargers at " + id + ": plan " + limit(plan.chargers, i) + ", scenario " +
+                    limit(scenario.chargers, i));
+    if (limit(plan.parking_pads, i) != limit(scenario.parking_pads, i))
+      why.push_back("parking pads at " + id + ": plan " + limit(plan.parking_pads, i) +
+                    ", scenario " + limit(scenario.parking_pads, i));
+  }
   if (!why.empty()) return why;
   for (int i = 0; i < plan.vertiports; ++i)
     for (int j = 0; j < plan.vertiports; ++j)

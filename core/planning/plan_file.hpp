@@ -30,8 +30,9 @@ sdk::RunPlan read_plan_json(const std::filesystem::path& file,
 sdk::PlanningInputs read_planning_inputs_json(const std::filesystem::path& file);
 
 // Why `plan` (read from a file) cannot be flown in a scenario whose own planning inputs are
-// `scenario`: a different grid or a different flight demand (first difference named). Empty
-// when it fits. τ, κ and γ may differ (e.g. hand-edited); the run flies what the plan says.
+// `scenario`: a different grid, other charger or parking limits, or a different flight demand
+// (first difference named). Empty when it fits. τ, κ and γ may differ (e.g. hand-edited); the
+// run flies what the plan says.
 std::vector<std::string> plan_mismatch(const sdk::PlanningInputs& plan,
                                        const sdk::PlanningInputs& scenario,
                                        const std::vector<std::string>& vertiport_ids);

@@ -59,7 +59,10 @@ sdk::PlanningInputs build_planning_inputs(const PlanningGrid& grid, const sdk::N
     }
     in.charge_time_s[static_cast<std::size_t>(k - 1)] = seconds;
   }
-  for (const auto& v : network.vertiports) in.chargers.push_back(v.chargers);
+  for (const auto& v : network.vertiports) {
+    in.chargers.push_back(v.chargers);
+    in.parking_pads.push_back(grid.limit_parking ? v.parking_pads : -1);
+  }
   return in;
 }
 
@@ -90,6 +93,8 @@ void write_planning_inputs_json(const sdk::PlanningInputs& in, std::ostream& out
   write_array(out, in.charge_time_s);
   out << ",\n  \"chargers\": ";
   write_array(out, in.chargers);
+  out << ",\n  \"parking_pads\": ";
+  write_array(out, in.parking_pads);
   out << "\n}\n";
   out.precision(precision);
 }

@@ -12,6 +12,8 @@
 //   κ_ij^t  SoC levels that flight uses: ceil(soc_used / level_soc)
 //   γ_k     seconds to charge from level k−1 to level k with the scenario's charger model
 //   chargers per vertiport
+//   parking pads per vertiport (when the grid limits parking): a cap on the aircraft on the
+//           ground at once
 //
 // Rounding up makes the plan feasible for the simulation: an aircraft is never scheduled
 // before it can be there, or with less energy than the flight needs.
@@ -33,6 +35,7 @@ struct PlanningGrid {
   int soc_levels = 32;             // K levels above the reserve (32 × 2.5 % from 20 % to 100 %)
   double before_flight_s = 120.0;  // on the ground from the start of boarding to lift-off
   double after_flight_s = 120.0;   // from touchdown until the aircraft is free again
+  bool limit_parking = true;       // the plan keeps each vertiport within its parking pads
 };
 
 using FlightFn = std::function<sdk::FlightEstimate(int origin, int destination, int passengers,

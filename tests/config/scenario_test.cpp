@@ -200,6 +200,22 @@ TEST(Scenario, Defaults) {
   }
 }
 
+TEST(Scenario, PlanningSection) {
+  const Scenario d = parse(kMinimal);
+  EXPECT_DOUBLE_EQ(d.planning.step_s, 300.0);
+  EXPECT_EQ(d.planning.soc_levels, 32);
+  EXPECT_DOUBLE_EQ(d.planning.max_wait_s, 300.0);
+  EXPECT_TRUE(d.planning.limit_parking);
+  EXPECT_TRUE(d.planning.plan_dir.empty());
+  const Scenario s = parse(kMinimal +
+                           "planning: {step: 10 min, soc_levels: 8, max_wait: 2 min, "
+                           "limit_parking: false}\n");
+  EXPECT_DOUBLE_EQ(s.planning.step_s, 600.0);
+  EXPECT_EQ(s.planning.soc_levels, 8);
+  EXPECT_DOUBLE_EQ(s.planning.max_wait_s, 120.0);
+  EXPECT_FALSE(s.planning.limit_parking);
+}
+
 TEST(Scenario, ValueForms) {
   std::string text = replace(kMinimal, "fleet: {size: 8}", "fleet: {size: 7, initial_soc: 0.8}");
   text += "horizon: 2\nseed: 0\nstart: 2019-07-01 06:30\noutputs: {sinks: []}\n";

@@ -223,6 +223,57 @@ TEST(FleetMilp, ChargerLimitsAreRespected) {
   expect_valid(in, plan);  // includes "sessions in progress <= chargers" at every step
 }
 
+// Two vertiports, 24 one-hour steps, τ = 1, K = 2, κ = 1, a level per half hour. Demand: one
+// flight A -> B in each of steps 0, 1, 2 and one B -> A in each of steps 12, 13, 14.
+//
+// By hand: three aircraft fly out in the morning and back in the evening (6 flights) and spend
+// the night at A, three on the ground there. With 2 parking pads at A one of them must spend the
+// night at B: a repositioning flight A -> B after its evening landing and one B -> A before its
+// morning departure (2 more flights, never fewer: with two vertiports flights come in pairs). A
+// fourth aircraft would not help (the three morning departures need three aircraft at A).
+sdk::PlanningInputs morning_and_evening_banks() {
+  sdk::PlanningInputs in = test::blank_instance(2, 24, 2, 1, 1, 3600.0);
+  for (int t : {0, 1, 2}) in.flight_demand[in.index(0, 1, t)] = 1;
+  for (int t : {12, 13, 14}) in.flight_demand[in.index(1, 0, t)] = 1;
+  in.charge_time_s = {1800.0, 1800.0};
+  return in;
+}
+
+TEST(FleetMilp, ParkingLimitsAreRespectedAndCostRepositioningFlights) {
+  sdk::PlanningInputs in = morning_and_evening_banks();
+  for (Formulation f : {Formulation::strengthened, Formulation::plain}) {
+    in.parking_pads.clear();
+    const sdk::Plan free = solve_fleet_milp(in, options(f));
+    ASSERT_EQ(free.status, sdk::PlanStatus::optimal) << to_string(f) << ": " << free.message;
+    EXPECT_EQ(free.fleet_size, 3) << to_string(f);
+    EXPECT_EQ(flights_of(free), 6) << to_string(f);
+    expect_valid(in, free);
+
+    in.parking_pads = {2, -1};
+    EXPECT_FALSE(verify_plan(in, free).empty()) << "3 aircraft parked at A for the night";
+    const sdk::Plan capped = solve_fleet_milp(in, options(f));
+    ASSERT_EQ(capped.status, sdk::PlanStatus::optimal) << to_string(f) << ": " << capped.message;
+    EXPECT_EQ(capped.fleet_size, 3) << to_string(f);
+    EXPECT_EQ(flights_of(capped), 8) << to_string(f);
+    expect_valid(in, capped);  // includes "on the ground <= parking pads" at every step
+  }
+}
+
+// One pad at A: an aircraft boarding there in step 0 and the one landing for the departure in
+// step 1 would need two. No schedule exists; without the limit one does.
+TEST(FleetMilp, ParkingLimitsMakeItInfeasible) {
+  sdk::PlanningInputs in = morning_and_evening_banks();
+  in.parking_pads = {1, -1};
+  for (Formulation f : {Formulation::strengthened, Formulation::plain}) {
+    const sdk::Plan plan = solve_fleet_milp(in, options(f));
+    EXPECT_EQ(plan.status, sdk::PlanStatus::infeasible) << to_string(f) << ": " << plan.message;
+  }
+  in.parking_pads = {0, -1};
+  const sdk::Plan none = solve_fleet_milp(in, options());
+  EXPECT_EQ(none.status, sdk::PlanStatus::infeasible) << none.message;
+  EXPECT_NE(none.message.find("no parking pad"), std::string::npos) << none.message;
+}
+
 TEST(FleetMilp, PeriodicDayClosesAndFlowsAreConserved) {
   const sdk::PlanningInputs in = test::random_instance(11, 3, 16, 5, true);
   const sdk::Plan plan = solve_fleet_milp(in, options());
@@ -274,16 +325,25 @@ TEST(FleetMilp, VerifyPlanCatchesBrokenPlans) {
 }
 
 TEST(FleetMilp, PlainAndStrengthenedAgreeOnRandomInstances) {
-  int optimal = 0;
+  int optimal = 0, optimal_with_binding_parking = 0;
   for (std::uint64_t seed = 1; seed <= 12; ++seed) {
     const int vertiports = 2 + static_cast<int>(seed % 2);
-    const sdk::PlanningInputs in = test::random_instance(seed, vertiports, 12, 4, seed % 3 == 0);
+    sdk::PlanningInputs in = test::random_instance(seed, vertiports, 12, 4, seed % 3 == 0);
+    if (seed % 4 == 1) {
+      // A parking limit one below what the unlimited optimum parks at its fullest vertiport.
+      const sdk::Plan free = solve_fleet_milp(in, options());
+      for (int cap = free.fleet_size; cap >= 1; --cap) {
+        in.parking_pads.assign(static_cast<std::size_t>(vertiports), cap);
+        if (!verify_plan(in, free).empty()) break;
+      }
+    }
     const sdk::Plan strong = solve_fleet_milp(in, options(Formulation::strengthened));
     const sdk::Plan plain = solve_fleet_milp(in, options(Formulation::plain));
     ASSERT_EQ(strong.status, plain.status)
         << "seed " << seed << ": " << strong.message << " | " << plain.message;
     if (strong.status != sdk::PlanStatus::optimal) continue;
     ++optimal;
+    optimal_with_binding_parking += !in.parking_pads.empty();
     EXPECT_EQ(strong.fleet_size, plain.fleet_size) << "seed " << seed;
     EXPECT_EQ(flights_of(strong), flights_of(plain)) << "seed " << seed;
     EXPECT_NEAR(strong.objective, plain.objective, 1e-9) << "seed " << seed;
@@ -293,6 +353,7 @@ TEST(FleetMilp, PlainAndStrengthenedAgreeOnRandomInstances) {
     EXPECT_LE(energy_free_fleet_bound(in), strong.fleet_size) << "seed " << seed;
   }
   EXPECT_GE(optimal, 10);
+  EXPECT_GE(optimal_with_binding_parking, 1);
 }
 
 // The synthetic paper instance (288 steps, 2 vertiports) at K = 4: the fractional dive at the

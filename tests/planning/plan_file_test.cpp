@@ -31,6 +31,7 @@ sdk::RunPlan small_plan() {
   in.flight_levels.assign(40, 2);
   in.charge_time_s = {300, 300, 600, 900.5};
   in.chargers = {2, -1};
+  in.parking_pads = {3, -1};
   sdk::Plan& p = run.plan;
   p.status = sdk::PlanStatus::optimal;
   p.message = "fleet at its \"LP\" bound";
@@ -105,6 +106,7 @@ TEST(PlanFile, RoundTripKeepsEveryField) {
   EXPECT_EQ(back.inputs.flight_demand, run.inputs.flight_demand);
   EXPECT_EQ(back.inputs.charge_time_s, run.inputs.charge_time_s);
   EXPECT_EQ(back.inputs.chargers, run.inputs.chargers);
+  EXPECT_EQ(back.inputs.parking_pads, run.inputs.parking_pads);
   EXPECT_EQ(to_json(back), to_json(run));  // byte-identical when written again
   fs::remove(file);
 }
@@ -155,6 +157,15 @@ TEST(PlanFile, MismatchNamesTheFirstDifference) {
   auto why = plan_mismatch(run.inputs, scenario, kIds);
   ASSERT_EQ(why.size(), 1u);
   EXPECT_EQ(why[0], "flight demand B -> A in step 7: plan 0, scenario 2");
+  scenario = run.inputs;
+  scenario.parking_pads = {3, 20};
+  why = plan_mismatch(run.inputs, scenario, kIds);
+  ASSERT_EQ(why.size(), 1u);
+  EXPECT_EQ(why[0], "parking pads at B: plan no limit, scenario 20");
+  scenario.parking_pads.clear();  // a plan made with limits does not fit a scenario without
+  why = plan_mismatch(run.inputs, scenario, kIds);
+  ASSERT_FALSE(why.empty());
+  EXPECT_EQ(why[0], "parking pads at A: plan 3, scenario no limit");
   scenario = run.inputs;
   scenario.soc_levels = 8;
   why = plan_mismatch(run.inputs, scenario, kIds);

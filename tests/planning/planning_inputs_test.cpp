@@ -64,6 +64,10 @@ TEST(PlanningInputs, RoundsTimeAndEnergyUpAndComputesChargeTimesPerLevel) {
   ASSERT_EQ(in.charge_time_s.size(), 8u);
   for (double g : in.charge_time_s) EXPECT_NEAR(g, 0.1 * 576e6 / 100e3, 1e-6);
   EXPECT_EQ(in.chargers, (std::vector<int>{3, 2}));
+  EXPECT_EQ(in.parking_pads, (std::vector<int>{4, 4}));
+  grid.limit_parking = false;
+  EXPECT_EQ(build_planning_inputs(grid, two(), spec(), flights, charger, demand).parking_pads,
+            (std::vector<int>{-1, -1}));
 }
 
 TEST(PlanningInputs, RejectsDemandOfTheWrongSize) {
@@ -85,9 +89,9 @@ TEST(PlanningInputs, JsonListsEveryArray) {
   std::ostringstream out;
   write_planning_inputs_json(in, out);
   const std::string json = out.str();
-  for (const char* key :
-       {"\"flight_demand\": [0,0,0,0,0,0,0,0]", "\"flight_steps\"", "\"flight_levels\"",
-        "\"charge_time_s\"", "\"chargers\": [3,2]", "\"soc_levels\": 2"}) {
+  for (const char* key : {"\"flight_demand\": [0,0,0,0,0,0,0,0]", "\"flight_steps\"",
+                          "\"flight_levels\"", "\"charge_time_s\"", "\"chargers\": [3,2]",
+                          "\"parking_pads\": [4,4]", "\"soc_levels\": 2"}) {
     EXPECT_NE(json.find(key), std::string::npos) << key << "\n" << json;
   }
 }

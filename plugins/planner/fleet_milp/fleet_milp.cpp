@@ -119,6 +119,10 @@ bool charging_allowed(const sdk::PlanningInputs& in, int i) {
   return in.chargers.empty() || in.chargers[static_cast<std::size_t>(i)] != 0;
 }
 
+bool parking_limited(const sdk::PlanningInputs& in, int i) {
+  return !in.parking_pads.empty() && in.parking_pads[static_cast<std::size_t>(i)] >= 0;
+}
+
 bool charger_limited(const sdk::PlanningInputs& in, int i) {
   return !in.chargers.empty() && in.chargers[static_cast<std::size_t>(i)] >= 0;
 }
@@ -186,6 +190,7 @@ struct BuiltModel {
   ColumnModel m;
   int fleet_col = -1;
   std::vector<int> cap_rows;  // every charger-capacity row
+  std::vector<int> pad_rows;  // every parking row
   std::int64_t charge_columns_removed = 0;
   long long demanded_flights = 0;
 };
@@ -225,6 +230,20 @@ BuiltModel build_model(const sdk::PlanningInputs& in, const MilpOptions& opt) {
       out.cap_rows.push_back(
           m.add_row(-kInf, static_cast<double>(in.chargers[static_cast<std::size_t>(i)])));
   }
+  // Parking at i in step t: idle through t, charging in t, boarding for a departure in t and
+  // landing for an arrival at step t + 1 (conservative: a pad may serve both in one step).
+  std::vector<int> pad_base(static_cast<std::size_t>(V), -1);
+  for (int i = 0; i < V; ++i) {
+    if (!parking_limited(in, i)) continue;
+    pad_base[static_cast<std::size_t>(i)] = m.rows();
+    for (int t = 0; t < S; ++t)
+      out.pad_rows.push_back(
+          m.add_row(-kInf, static_cast<double>(in.parking_pads[static_cast<std::size_t>(i)])));
+  }
+  auto pad_row = [&](int i, long long t) {
+    const int base = pad_base[static_cast<std::size_t>(i)];
+    return base < 0 ? -1 : base + wrap(t, S);
+  };
   const int fleet_row = strong ? m.add_row(0.0, 0.0) : -1;
 
   // Fleet coefficient of an arc (the number of times it spans the cut counted as the fleet).
@@ -262,6 +281,9 @@ BuiltModel build_model(const sdk::PlanningInputs& in, const MilpOptions& opt) {
           e.push_back({B(i, k, t), -1.0});
           e.push_back({B(j, std::max(0, k - kappa), arrive), 1.0});
           if (demand_row[ix] >= 0) e.push_back({demand_row[ix], 1.0});
+          if (const int r = pad_row(i, t); r >= 0) e.push_back({r, 1.0});
+          if (const int r = pad_row(j, static_cast<long long>(arrive) - 1); r >= 0)
+            e.push_back({r, 1.0});
           const double fc = opt.count_boundary_aircraft ? crossing(t, tau) : 0.0;
           add(fc, alpha, true, {ColKind::flight, i, j, k, t});
         }
@@ -290,6 +312,9 @@ BuiltModel build_model(const sdk::PlanningInputs& in, const MilpOptions& opt) {
               e.push_back(
                   {cap_base[static_cast<std::size_t>(i)] + wrap(static_cast<long long>(t) + s, S),
                    1.0});
+          if (pad_base[static_cast<std::size_t>(i)] >= 0)
+            for (int s = 0; s < d; ++s)
+              e.push_back({pad_row(i, static_cast<long long>(t) + s), 1.0});
           const double fc = opt.count_boundary_aircraft ? crossing(t, d) : (t == 0 ? 1.0 : 0.0);
           add(fc, 0.0, true, {ColKind::charge, i, x, y, t});
         }
@@ -306,6 +331,7 @@ BuiltModel build_model(const sdk::PlanningInputs& in, const MilpOptions& opt) {
         e.clear();
         e.push_back({B(i, k, t), 1.0});
         e.push_back({B(i, k, wrap(static_cast<long long>(t) - 1, S)), -1.0});
+        if (const int r = pad_row(i, static_cast<long long>(t) - 1); r >= 0) e.push_back({r, 1.0});
         const double fc =
             opt.count_boundary_aircraft ? (t == 0 ? 1.0 : 0.0) : (t == wrap(1, S) ? 1.0 : 0.0);
         add(fc, 0.0, !strong, {ColKind::idle, i, k, 0, t});
@@ -321,6 +347,7 @@ struct Flows {
   std::vector<long long> in, out;     // (i * L + k) * S + t
   std::vector<long long> spanning;    // per cut c: aircraft on a flight or charge across it
   std::vector<long long> occupancy;   // i * S + t: sessions in progress
+  std::vector<long long> ground;      // i * S + t: charging, boarding or landing (not idle)
   std::vector<long long> served;      // flights per (i, j, t)
   std::vector<std::string> problems;  // malformed records
   long long flights = 0;
@@ -345,6 +372,11 @@ Flows compute_flows(const sdk::PlanningInputs& in, const sdk::Plan& plan,
   f.out.assign(nodes, 0);
   f.spanning.assign(static_cast<std::size_t>(f.S), 0);
   f.occupancy.assign(static_cast<std::size_t>(f.V) * static_cast<std::size_t>(f.S), 0);
+  f.ground.assign(f.occupancy.size(), 0);
+  auto ground = [&](int i, long long t) -> long long& {
+    return f.ground[static_cast<std::size_t>(i) * static_cast<std::size_t>(f.S) +
+                    static_cast<std::size_t>(wrap(t, f.S))];
+  };
   f.served.assign(in.flight_demand.size(), 0);
   auto problem = [&](std::string s) {
     if (f.problems.size() < max_problems) f.problems.push_back(std::move(s));
@@ -383,6 +415,8 @@ Flows compute_flows(const sdk::PlanningInputs& in, const sdk::Plan& plan,
                 wrap(static_cast<long long>(p.departure_step) + tau, f.S))] += p.count;
     f.served[ix] += p.count;
     f.flights += p.count;
+    ground(p.origin, p.departure_step) += p.count;
+    ground(p.destination, static_cast<long long>(p.departure_step) + tau - 1) += p.count;
     span(p.departure_step, tau, p.count);
   }
   for (const sdk::PlannedCharge& c : plan.charges) {
@@ -407,10 +441,12 @@ Flows compute_flows(const sdk::PlanningInputs& in, const sdk::Plan& plan,
     f.out[f.node(c.vertiport, c.from_level, c.start_step)] += c.count;
     f.in[f.node(c.vertiport, c.to_level, wrap(static_cast<long long>(c.start_step) + d, f.S))] +=
         c.count;
-    for (int s = 0; s < d; ++s)
+    for (int s = 0; s < d; ++s) {
       f.occupancy[static_cast<std::size_t>(c.vertiport) * static_cast<std::size_t>(f.S) +
                   static_cast<std::size_t>(wrap(static_cast<long long>(c.start_step) + s, f.S))] +=
           c.count;
+      ground(c.vertiport, static_cast<long long>(c.start_step) + s) += c.count;
+    }
     span(c.start_step, d, c.count);
   }
   return f;
@@ -730,6 +766,10 @@ std::vector<std::string> check_inputs(const sdk::PlanningInputs& in) {
     p.push_back("chargers has " + std::to_string(in.chargers.size()) +
                 " entries, expected vertiports = " + std::to_string(in.vertiports) +
                 " (or none: no limit)");
+  if (!in.parking_pads.empty() && in.parking_pads.size() != static_cast<std::size_t>(in.vertiports))
+    p.push_back("parking_pads has " + std::to_string(in.parking_pads.size()) +
+                " entries, expected vertiports = " + std::to_string(in.vertiports) +
+                " (or none: no limit)");
   if (!p.empty()) return p;
   for (std::size_t k = 0; k < in.charge_time_s.size(); ++k)
     if (std::isnan(in.charge_time_s[k]) || in.charge_time_s[k] < 0.0)
@@ -782,6 +822,15 @@ std::vector<std::string> structural_infeasibilities(const sdk::PlanningInputs& i
         const std::string what = "demand of " + std::to_string(f) + " flight(s) " + route(i, j) +
                                  " at " + at_step(in, t) +
                                  " uses kappa = " + std::to_string(kappa) + " level(s)";
+        const int padless =
+            parking_limited(in, i) && in.parking_pads[static_cast<std::size_t>(i)] == 0   ? i
+            : parking_limited(in, j) && in.parking_pads[static_cast<std::size_t>(j)] == 0 ? j
+                                                                                          : -1;
+        if (padless >= 0) {
+          add(what + " but vertiport " + std::to_string(padless) +
+              " has no parking pad: no aircraft can board or land there");
+          continue;
+        }
         if (forbid_below_reserve && kappa > K) {
           add(what + " but only K = " + std::to_string(K) +
               " levels lie above the reserve: no SoC level can serve it without landing below the "
@@ -896,6 +945,7 @@ std::vector<std::string> verify_plan(const sdk::PlanningInputs& in, const sdk::P
 
   // Conservation at every (i, k, t) and closure of the periodic day.
   std::vector<long long> idle(plan.initial_idle.begin(), plan.initial_idle.end());
+  std::vector<long long> parked = f.ground;  // + idle through each step, below
   for (int t = 0; t < S; ++t)
     for (int i = 0; i < V; ++i)
       for (int k = 0; k < L; ++k) {
@@ -909,6 +959,8 @@ std::vector<std::string> verify_plan(const sdk::PlanningInputs& in, const sdk::P
                   " aircraft depart or start charging but only " + std::to_string(available) +
                   " are there");
         n = available - used;
+        parked[static_cast<std::size_t>(i) * static_cast<std::size_t>(S) +
+               static_cast<std::size_t>(t)] += n;
       }
   for (int i = 0; i < V; ++i)
     for (int k = 0; k < L; ++k) {
@@ -954,6 +1006,21 @@ std::vector<std::string> verify_plan(const sdk::PlanningInputs& in, const sdk::P
         }
       }
     }
+  // Parking.
+  for (int i = 0; i < V; ++i) {
+    if (!parking_limited(in, i)) continue;
+    const int cap = in.parking_pads[static_cast<std::size_t>(i)];
+    for (int t = 0; t < S; ++t) {
+      const long long n = parked[static_cast<std::size_t>(i) * static_cast<std::size_t>(S) +
+                                 static_cast<std::size_t>(t)];
+      if (n > cap) {
+        problem("vertiport " + std::to_string(i) + " " + at_step(in, t) + ": " + std::to_string(n) +
+                " aircraft on the ground (idle, charging, boarding or landing), " +
+                std::to_string(cap) + " parking pad(s)");
+        break;
+      }
+    }
+  }
   return p;
 }
 
@@ -1209,18 +1276,35 @@ MilpReport solve_fleet_milp_report(const sdk::PlanningInputs& in, const MilpOpti
   const ColumnModel& m = arc.bm.m;
   const int F = arc.bm.fleet_col;
 
+  // The plain form solves fleet + α · flights scaled by 1/α: integer costs (1/α per aircraft,
+  // 1 per flight) that CLP's tolerances and CBC's bounds resolve reliably, where α-sized costs
+  // (100 x CLP's dual tolerance) can leave a solution one flight above the optimum.
+  const double objective_scale = !strong && alpha > 0.0 ? alpha : 1.0;
+  if (objective_scale != 1.0)
+    for (int c = 0; c < m.columns(); ++c)
+      solver.setObjCoeff(c, m.obj[static_cast<std::size_t>(c)] / objective_scale);
+
   // Root LP relaxation.
   const Clock::time_point lp0 = Clock::now();
   initial_lp(solver, remaining());
   if (solver.isProvenPrimalInfeasible()) {
     std::string why = "the LP relaxation is infeasible";
-    if (!arc.bm.cap_rows.empty()) {
-      for (int r : arc.bm.cap_rows) solver.setRowUpper(r, kInf);
+    // Which limits are the cause: lift the parking limits, then the charger limits as well.
+    if (!arc.bm.pad_rows.empty()) {
+      for (int r : arc.bm.pad_rows) solver.setRowUpper(r, kInf);
       resolve_lp(solver, remaining());
       if (solver.isProvenOptimal())
         why +=
-            "; without the charger limits it is feasible: the chargers cannot supply the energy "
-            "the demand needs";
+            "; without the parking limits it is feasible: the vertiports have too few parking "
+            "pads for the aircraft this demand needs on the ground";
+    }
+    if (!arc.bm.cap_rows.empty() && !solver.isProvenOptimal()) {
+      for (int r : arc.bm.cap_rows) solver.setRowUpper(r, kInf);
+      resolve_lp(solver, remaining());
+      if (solver.isProvenOptimal())
+        why += std::string("; without the charger limits") +
+               (arc.bm.pad_rows.empty() ? "" : " (and the parking limits)") +
+               " it is feasible: the chargers cannot supply the energy the demand needs";
     }
     rep.lp_s += seconds_since(lp0);
     bound = kInf;
@@ -1230,7 +1314,7 @@ MilpReport solve_fleet_milp_report(const sdk::PlanningInputs& in, const MilpOpti
     rep.lp_s += seconds_since(lp0);
     return fail(sdk::PlanStatus::time_limit_no_solution, time_message("while solving the root LP"));
   }
-  rep.lp_bound = solver.getObjValue();
+  rep.lp_bound = solver.getObjValue() * objective_scale;
   bound = rep.lp_bound;
   int fleet_lo = 0;
   if (log.enabled(sdk::LogLevel::debug))
@@ -1409,7 +1493,12 @@ MilpReport solve_fleet_milp_report(const sdk::PlanningInputs& in, const MilpOpti
   } else {
     rep.lp_s += seconds_since(lp0);
     if (remaining() > 0.0) {
-      Stage s = run_arc_cbc(arc, opt, handler, remaining(), 0.0, kInf, rep);
+      // Scaled objective values of integer solutions are integers when 1/α is one.
+      const double per_aircraft = 1.0 / objective_scale;
+      const bool integral =
+          objective_scale != 1.0 && std::abs(per_aircraft - std::round(per_aircraft)) < 1e-6;
+      Stage s = run_arc_cbc(arc, opt, handler, remaining(), integral ? 1.0 - 1e-3 : 0.0, kInf, rep);
+      if (s.bound > -1e30) s.bound *= objective_scale;
       if (s.kind == Stage::solution) {
         take(std::move(s.schedule));
         bound = std::max(bound, std::min(s.bound, plan.objective));

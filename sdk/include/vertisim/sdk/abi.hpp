@@ -13,8 +13,8 @@
 namespace vertisim::sdk {
 
 // 2: NetworkView::plan(), DispatchPolicy::needs_plan() and metrics(),
-// PlanningInputs::charge_steps().
-inline constexpr std::uint32_t kAbiVersion = 2;
+// PlanningInputs::charge_steps(). 3: PlanningInputs::parking_pads.
+inline constexpr std::uint32_t kAbiVersion = 3;
 inline constexpr const char* kManifestSymbol = "vertisim_plugin_manifest";
 
 // The families of plugins a scenario composes.

@@ -32,6 +32,9 @@ struct PlanningInputs {
   // γ_k for k = 1..K, stored at index k-1: seconds to charge from level k-1 to level k.
   std::vector<double> charge_time_s;
   std::vector<int> chargers;  // per vertiport; a negative value means no limit
+  // Per vertiport: aircraft on the ground at once (idle, charging, boarding for a departure in
+  // the step, or landing for an arrival at the next step); negative or absent: no limit.
+  std::vector<int> parking_pads;
 
   // SoC of level k, as a fraction of capacity; exactly 1 at level soc_levels (the sum
   // reserve + K · level_soc may round above 1).

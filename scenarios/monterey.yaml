@@ -31,13 +31,14 @@ fleet:
   placement: {A: 16, B: 16}
 
 # The fleet planner's grid: `vertisim plan`, and runs with dispatch.optimized (which size the fleet
-# by the plan instead of `fleet`). The paper plans on 32 levels of 2.5 %; at 32 levels the planner
-# does not yet find this day's plan within minutes on two cores (docs/optimizer.md), so this
-# scenario plans on 8 levels of 10 % (about 5 s).
+# by the plan instead of `fleet`): the paper's 5-min steps and 32 levels of 2.5 %. This day's plan
+# is proven optimal in about 70 s on two cores (docs/performance.md); for a quick look plan on 8
+# levels of 10 % (about 4 s): --set planning.soc_levels=8
 planning:
   step: 5 min
-  soc_levels: 8
+  soc_levels: 32
   max_wait: 5 min
+  limit_parking: true   # the plan keeps each vertiport within its parking pads
 
 plugins:
   wind:
@@ -59,6 +60,9 @@ plugins:
       top_up_below: 60 %    # ready idle aircraft below this top up where a charger is free
       keep_ready: 1         # a top-up leaves at least one ready aircraft idle at the vertiport
       reposition: true
+  planner:
+    plugin: planner.fleet_milp   # the fleet-size and charging MILP on CBC/CLP
+    params: {time_limit: 300 s}
 
 outputs:
   dir: out/monterey-80mi

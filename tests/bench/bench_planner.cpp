@@ -9,7 +9,7 @@
 //
 // Counters: fleet, flights, status (0 optimal, 1 feasible, 2 infeasible, 3 time limit, 4 error),
 // rows / cols / int_cols of the formulation, lp (root LP bound), bound (best bound), gap,
-// fleet_lb (proven fleet lower bound), build / lp_s / mip_s (seconds per phase).
+// fleet_lb / flights_lb (proven lower bounds), build / lp_s / dive_s / mip_s (seconds per phase).
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -28,7 +28,8 @@ double time_limit() {
   return env ? std::atof(env) : 300.0;
 }
 
-void solve(benchmark::State& state, int vertiports, int levels, Formulation formulation, int chargers) {
+void solve(benchmark::State& state, int vertiports, int levels, Formulation formulation,
+           int chargers) {
   test::PaperInstanceOptions o;
   o.vertiports = vertiports;
   o.levels = levels;
@@ -57,6 +58,8 @@ void solve(benchmark::State& state, int vertiports, int levels, Formulation form
   state.counters["bound"] = r.plan.best_bound;
   state.counters["gap"] = r.plan.relative_gap;
   state.counters["fleet_lb"] = r.fleet_lower_bound;
+  state.counters["flights_lb"] = static_cast<double>(r.flights_lower_bound);
+  state.counters["dive_s"] = r.dive_s;
   state.counters["build"] = r.build_s;
   state.counters["lp_s"] = r.lp_s;
   state.counters["mip_s"] = r.mip_s;
@@ -65,13 +68,16 @@ void solve(benchmark::State& state, int vertiports, int levels, Formulation form
 }
 
 void BM_Paper(benchmark::State& state) {
-  solve(state, static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), Formulation::strengthened, -1);
+  solve(state, static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
+        Formulation::strengthened, -1);
 }
 BENCHMARK(BM_Paper)
     ->ArgNames({"V", "K"})
     ->Args({2, 8})
     ->Args({2, 16})
     ->Args({2, 32})
+    ->Args({3, 8})
+    ->Args({5, 8})
     ->Args({3, 32})
     ->Args({5, 32})
     ->Iterations(1)
@@ -80,7 +86,8 @@ BENCHMARK(BM_Paper)
 
 // The same instances with the plain formulation (every column, all integer, no bounds).
 void BM_PaperPlain(benchmark::State& state) {
-  solve(state, static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), Formulation::plain, -1);
+  solve(state, static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
+        Formulation::plain, -1);
 }
 BENCHMARK(BM_PaperPlain)
     ->ArgNames({"V", "K"})
@@ -92,7 +99,8 @@ BENCHMARK(BM_PaperPlain)
 
 // Two chargers per vertiport (charger-capacity rows).
 void BM_PaperChargers(benchmark::State& state) {
-  solve(state, static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), Formulation::strengthened, 2);
+  solve(state, static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
+        Formulation::strengthened, 2);
 }
 BENCHMARK(BM_PaperChargers)
     ->ArgNames({"V", "K"})

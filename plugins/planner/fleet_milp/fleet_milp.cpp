@@ -650,6 +650,9 @@ CbcOutcome run_cbc(OsiClpSolverInterface& solver, CbcLogHandler& handler, const 
   // CBC starts with an initial solve of the LP handed over: from the basis already there
   // (the caller solved it), not from scratch after a presolve.
   solver.setHintParam(OsiDoPresolveInInitial, false, OsiHintDo);
+  // CBC's -sec governs its search; the LP solves before it (after preprocessing) are bounded by
+  // the solver's own limit, which the copy below inherits.
+  solver.getModelPtr()->setMaximumSeconds(std::max(0.01, seconds));
   CbcModel model(solver);
   model.passInMessageHandler(&handler);
   model.solver()->passInMessageHandler(&handler);
@@ -1373,86 +1376,112 @@ MilpReport solve_fleet_milp_report(const sdk::PlanningInputs& in, const MilpOpti
     // has at least one flight fewer). Reduced-cost fixing (exact) shrinks each run:
     // with the fleet LP optimum F0 and its reduced costs d, every LP solution x has
     // fleet >= F0 + Σ d_j x_j, so at fleet F an integer column with d_j > F - F0 is 0.
-    for (int fleet = fleet_lo; !proven && remaining() > 0.0; ++fleet) {
+    // Fixes the fleet at f, fixes the columns reduced-cost fixing excludes at f and re-optimises
+    // the LP with primal simplex (CBC's own initial solve would use the dual simplex, which is
+    // far slower on this model). CBC starts from this basis.
+    auto fix_fleet = [&](int f) {
       for (int c : m.integers) solver.setColUpper(c, kInf);
-      solver.setColBounds(F, fleet, fleet);
+      solver.setColBounds(F, f, f);
       std::int64_t fixed = 0;
-      const double slack = fleet - rep.fleet_lp_bound + 1e-3;
+      const double slack = f - rep.fleet_lp_bound + 1e-3;
       for (int c : m.integers)
         if (c != F && !rc2.empty() && rc2[static_cast<std::size_t>(c)] > slack) {
           solver.setColUpper(c, 0.0);
           ++fixed;
         }
       rep.columns_fixed = fixed;
-      if (log.enabled(sdk::LogLevel::info))
-        log.info("planner: branch and cut at fleet " + std::to_string(fleet) +
-                 "; reduced-cost fixing removed " + std::to_string(fixed) + " of " +
-                 std::to_string(m.integers.size()) + " integer columns");
-      // CBC starts from this basis: re-optimise it here with primal simplex (CBC's own initial
-      // solve would use the dual simplex, which is far slower on this model).
       const Clock::time_point r0 = Clock::now();
       resolve_lp(solver, remaining());
       rep.lp_s += seconds_since(r0);
+      return fixed;
+    };
+    // The least number of flights of a schedule at the fixed fleet f (the LP just solved).
+    auto flights_bound = [&](int f) {
+      long long n = flights_at_least(in, static_cast<double>(arc.bm.demanded_flights));
+      if (solver.isProvenOptimal()) n = std::max(n, flights_at_least(in, solver.getObjValue()));
+      return f == fleet_lo ? std::max(n, flights_lo) : n;
+    };
+    // The fractional dive from the optimal LP at the fixed fleet f; its schedule, if any, is
+    // taken as the incumbent. Returns whether it found one.
+    auto dive = [&](int f, long long flights_here) {
+      // The dive looks for a schedule with at most flights_here flights. With N_F and d the
+      // flights LP optimum and its reduced costs, every such schedule has Σ d_j x_j <=
+      // flights_here - N_F, so an integer column with d_j above that is 0 in it: the dive runs
+      // with those columns fixed (its LPs get smaller); CBC gets them back.
+      std::vector<int> dive_fixed;
+      const double* d = solver.getReducedCost();
+      const double* ub = solver.getColUpper();
+      const double room =
+          std::max(0.0, static_cast<double>(flights_here) - solver.getObjValue()) + 1e-6;
+      for (int c : m.integers)
+        if (c != F && ub[c] > 0.0 && d[c] > room) dive_fixed.push_back(c);
+      for (int c : dive_fixed) solver.setColUpper(c, 0.0);
+      if (log.enabled(sdk::LogLevel::info))
+        log.info("planner: dive at fleet " + std::to_string(f) + ": flights LP " +
+                 fmt("%.4f", solver.getObjValue()) + ", reduced costs above " + fmt("%.4f", room) +
+                 " fix " + std::to_string(dive_fixed.size()) + " more integer columns");
+      const Clock::time_point d0 = Clock::now();
+      const double budget = std::min(remaining(), 0.3 * remaining() + 1.0);
+      int rounds = 0;
+      const NeighbourhoodSearch search = [&](double seconds) {
+        CbcOutcome r = run_cbc(solver, handler, opt, seconds, 1.0 - 1e-3);
+        return r.has_solution ? std::move(r.solution) : std::vector<double>{};
+      };
+      std::vector<double> x = fractional_dive(
+          solver, m.integers,
+          d0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(budget)),
+          rounds, search, log);
+      rep.dive_s += seconds_since(d0);
+      rep.dive_rounds += rounds;
+      for (int c : dive_fixed) solver.setColUpper(c, kInf);
+      if (!x.empty()) take(arc_schedule(m, x));
+      if (log.enabled(sdk::LogLevel::info))
+        log.info("planner: fractional dive at fleet " + std::to_string(f) + ", " +
+                 std::to_string(rounds) + " rounds in " + fmt("%.3f s", seconds_since(d0)) + ": " +
+                 (x.empty() ? std::string("no schedule")
+                            : std::to_string(flight_count(plan)) + " flights (bound " +
+                                  std::to_string(flights_here) + ")"));
+      return !x.empty();
+    };
+
+    for (int fleet = fleet_lo; !proven && remaining() > 0.0; ++fleet) {
+      const std::int64_t fixed = fix_fleet(fleet);
+      if (log.enabled(sdk::LogLevel::info))
+        log.info("planner: fleet " + std::to_string(fleet) + ": reduced-cost fixing removed " +
+                 std::to_string(fixed) + " of " + std::to_string(m.integers.size()) +
+                 " integer columns");
       if (solver.isProvenPrimalInfeasible()) {
         rep.fleet_lower_bound = fleet + 1;
         bound = std::max(bound, fleet + 1 + alpha * static_cast<double>(arc.bm.demanded_flights));
         continue;
       }
       // The flights LP at this fleet bounds the flights of every schedule with this fleet.
-      long long flights_here = flights_at_least(in, static_cast<double>(arc.bm.demanded_flights));
-      if (solver.isProvenOptimal())
-        flights_here = std::max(flights_here, flights_at_least(in, solver.getObjValue()));
-      if (fleet == fleet_lo) flights_here = std::max(flights_here, flights_lo);
+      const long long flights_here = flights_bound(fleet);
+      // An incumbent at this fleet (found while looking at a smaller one) may meet it already.
+      if (have && plan.fleet_size == fleet && flight_count(plan) <= flights_here) {
+        proven = true;
+        how = "lower fleets proven infeasible, flights at the LP bound";
+        break;
+      }
       // Primal heuristic: a schedule meeting the flights bound is optimal without branching.
-      if (solver.isProvenOptimal() && remaining() > 0.0) {
-        // The dive looks for a schedule with at most flights_here flights. With N_F and d the
-        // flights LP optimum and its reduced costs, every such schedule has Σ d_j x_j <=
-        // flights_here - N_F, so an integer column with d_j above that is 0 in it: the dive
-        // runs with those columns fixed (its LPs get smaller); CBC gets them back.
-        std::vector<int> dive_fixed;
-        {
-          const double* d = solver.getReducedCost();
-          const double* ub = solver.getColUpper();
-          const double room =
-              std::max(0.0, static_cast<double>(flights_here) - solver.getObjValue()) + 1e-6;
-          for (int c : m.integers)
-            if (c != F && ub[c] > 0.0 && d[c] > room) dive_fixed.push_back(c);
-          for (int c : dive_fixed) solver.setColUpper(c, 0.0);
-          if (log.enabled(sdk::LogLevel::info))
-            log.info("planner: dive at fleet " + std::to_string(fleet) + ": flights LP " +
-                     fmt("%.4f", solver.getObjValue()) + ", reduced costs above " +
-                     fmt("%.4f", room) + " fix " + std::to_string(dive_fixed.size()) +
-                     " more integer columns");
-        }
-        const Clock::time_point d0 = Clock::now();
-        const double budget = std::min(remaining(), 0.3 * remaining() + 1.0);
-        int rounds = 0;
-        const NeighbourhoodSearch search = [&](double seconds) {
-          CbcOutcome r = run_cbc(solver, handler, opt, seconds, 1.0 - 1e-3);
-          return r.has_solution ? std::move(r.solution) : std::vector<double>{};
-        };
-        std::vector<double> x = fractional_dive(
-            solver, m.integers,
-            d0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(budget)),
-            rounds, search, log);
-        rep.dive_s += seconds_since(d0);
-        rep.dive_rounds += rounds;
-        for (int c : dive_fixed) solver.setColUpper(c, kInf);
-        if (!x.empty()) take(arc_schedule(m, x));
-        if (log.enabled(sdk::LogLevel::info))
-          log.info("planner: fractional dive at fleet " + std::to_string(fleet) + ", " +
-                   std::to_string(rounds) + " rounds in " + fmt("%.3f s", seconds_since(d0)) +
-                   ": " +
-                   (x.empty() ? std::string("no schedule")
-                              : std::to_string(flight_count(plan)) + " flights (bound " +
-                                    std::to_string(flights_here) + ")"));
-        if (!x.empty() && plan.fleet_size <= fleet && flight_count(plan) <= flights_here) {
+      if (solver.isProvenOptimal() && remaining() > 0.0 && !(have && plan.fleet_size == fleet)) {
+        if (dive(fleet, flights_here) && plan.fleet_size <= fleet &&
+            flight_count(plan) <= flights_here) {
           proven = true;
           how = fleet == fleet_lo ? "meets the LP bounds on fleet and flights"
                                   : "lower fleets proven infeasible, flights at the LP bound";
           break;
         }
         resolve_lp(solver, remaining());
+      }
+      // No schedule at all yet: dive at the next fleets for one to fall back on (with its gap)
+      // should branch and cut not settle this fleet in time, then come back to this fleet.
+      if (!have) {
+        for (int more = fleet + 1; more <= fleet + 3 && !have && remaining() > 0.0; ++more) {
+          fix_fleet(more);
+          if (solver.isProvenOptimal()) dive(more, flights_bound(more));
+        }
+        fix_fleet(fleet);
       }
       const bool improve = have && plan.fleet_size == fleet;
       const double cutoff = improve ? static_cast<double>(flight_count(plan)) - 0.5 : kInf;

@@ -650,9 +650,6 @@ CbcOutcome run_cbc(OsiClpSolverInterface& solver, CbcLogHandler& handler, const 
   // CBC starts with an initial solve of the LP handed over: from the basis already there
   // (the caller solved it), not from scratch after a presolve.
   solver.setHintParam(OsiDoPresolveInInitial, false, OsiHintDo);
-  // CBC's -sec governs its search; the LP solves before it (after preprocessing) are bounded by
-  // the solver's own limit, which the copy below inherits.
-  solver.getModelPtr()->setMaximumSeconds(std::max(0.01, seconds));
   CbcModel model(solver);
   model.passInMessageHandler(&handler);
   model.solver()->passInMessageHandler(&handler);
@@ -1112,7 +1109,9 @@ struct Stage {
 Stage stage_of(const CbcOutcome& r) {
   Stage st;
   st.finished = r.finished;
-  st.bound = r.bound;
+  // A bound near CLP's infeasibility weights (1e10 and up) is no bound: CBC stopped before its
+  // root LP was solved.
+  st.bound = std::abs(r.bound) < 1e9 ? r.bound : -kInf;
   if (r.has_solution)
     st.kind = Stage::solution;
   else if (r.proven_infeasible && !r.time_limit)
@@ -1476,8 +1475,10 @@ MilpReport solve_fleet_milp_report(const sdk::PlanningInputs& in, const MilpOpti
       }
       // No schedule at all yet: dive at the next fleets for one to fall back on (with its gap)
       // should branch and cut not settle this fleet in time, then come back to this fleet.
+      // They may use half of the remaining time; branch and cut keeps the other half.
       if (!have) {
-        for (int more = fleet + 1; more <= fleet + 3 && !have && remaining() > 0.0; ++more) {
+        const double keep = 0.5 * remaining();
+        for (int more = fleet + 1; more <= fleet + 3 && !have && remaining() > keep; ++more) {
           fix_fleet(more);
           if (solver.isProvenOptimal()) dive(more, flights_bound(more));
         }

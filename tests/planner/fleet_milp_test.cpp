@@ -336,6 +336,7 @@ TEST(FleetMilp, PlainAndStrengthenedAgreeOnRandomInstances) {
         in.parking_pads.assign(static_cast<std::size_t>(vertiports), cap);
         if (!verify_plan(in, free).empty()) break;
       }
+      EXPECT_FALSE(verify_plan(in, free).empty()) << "seed " << seed << ": the limit binds";
     }
     const sdk::Plan strong = solve_fleet_milp(in, options(Formulation::strengthened));
     const sdk::Plan plain = solve_fleet_milp(in, options(Formulation::plain));
@@ -376,21 +377,32 @@ TEST(FleetMilp, PaperInstanceAtFourLevelsIsProvenOptimalAtTheLpBounds) {
 }
 
 // With two vertiports the solver rounds its flights bound up to an even number: over a periodic
-// day each vertiport sees as many departures as arrivals. Checked on the plans themselves (as
-// many flights each way) and on the bound (even).
+// day each vertiport sees as many departures as arrivals. On the synthetic paper instance at
+// K = 4 and 200 passengers per vertiport the flights LP at the fleet bound is 202.67, so the
+// bound goes from 203 to 204. The plain formulation, which does not use the rounding, must find
+// no schedule with fewer flights (branch and cut proves 204 there).
 TEST(FleetMilp, TwoVertiportsFlyAsManyFlightsEachWay) {
-  int checked = 0;
-  for (std::uint64_t seed = 1; seed <= 12; seed += 2) {
-    const sdk::PlanningInputs in = test::random_instance(seed, 2, 12, 4, seed % 3 == 0);
-    const MilpReport r = solve_fleet_milp_report(in, options());
-    if (r.plan.status != sdk::PlanStatus::optimal) continue;
-    ++checked;
-    long long each_way[2] = {0, 0};
-    for (const sdk::PlannedFlight& f : r.plan.flights) each_way[f.origin] += f.count;
-    EXPECT_EQ(each_way[0], each_way[1]) << "seed " << seed;
-    EXPECT_EQ(r.flights_lower_bound % 2, 0) << "seed " << seed;
-  }
-  EXPECT_GE(checked, 5);
+  test::PaperInstanceOptions o;
+  o.levels = 4;
+  o.add = 200.0;
+  const sdk::PlanningInputs in = test::paper_instance(o);
+  const MilpReport r = solve_fleet_milp_report(in, options());
+  ASSERT_EQ(r.plan.status, sdk::PlanStatus::optimal) << r.plan.message;
+  expect_valid(in, r.plan);
+  const auto ceiling = static_cast<long long>(std::ceil(r.flights_lp - 1e-6));
+  ASSERT_EQ(ceiling % 2, 1) << "flights LP " << r.flights_lp << ": the rounding would not matter";
+  EXPECT_EQ(r.flights_lower_bound, ceiling + 1);
+  EXPECT_EQ(flights_of(r.plan), r.flights_lower_bound);
+  long long each_way[2] = {0, 0};
+  for (const sdk::PlannedFlight& f : r.plan.flights) each_way[f.origin] += f.count;
+  EXPECT_EQ(each_way[0], each_way[1]);
+
+  MilpOptions plain_options = options(Formulation::plain);
+  plain_options.time_limit_s = 120.0;
+  const sdk::Plan plain = solve_fleet_milp(in, plain_options);
+  ASSERT_EQ(plain.status, sdk::PlanStatus::optimal) << plain.message;
+  EXPECT_EQ(plain.fleet_size, r.plan.fleet_size);
+  EXPECT_EQ(flights_of(plain), flights_of(r.plan));
 }
 
 // Energy-free, repositioning allowed. A peak of 2 departures at A in step 2 (back in step 4)

@@ -650,6 +650,10 @@ CbcOutcome run_cbc(OsiClpSolverInterface& solver, CbcLogHandler& handler, const 
   // CBC starts with an initial solve of the LP handed over: from the basis already there
   // (the caller solved it), not from scratch after a presolve.
   solver.setHintParam(OsiDoPresolveInInitial, false, OsiHintDo);
+  // CBC's -sec governs its search; its LP solves before that (after preprocessing) stop at the
+  // solver's own limit, which the copy below inherits. A root LP stopped this way gives CBC no
+  // bound (stage_of drops what it reports then).
+  solver.getModelPtr()->setMaximumSeconds(std::max(0.01, seconds));
   CbcModel model(solver);
   model.passInMessageHandler(&handler);
   model.solver()->passInMessageHandler(&handler);
@@ -1106,12 +1110,12 @@ struct Stage {
   double bound = -kInf;   // CBC's best possible objective
 };
 
-Stage stage_of(const CbcOutcome& r) {
+// `plausible`: the largest believable bound. CBC stopped inside its root LP reports values of
+// the size of CLP's infeasibility weights (1e10 and up) as its best bound; those are no bound.
+Stage stage_of(const CbcOutcome& r, double plausible) {
   Stage st;
   st.finished = r.finished;
-  // A bound near CLP's infeasibility weights (1e10 and up) is no bound: CBC stopped before its
-  // root LP was solved.
-  st.bound = std::abs(r.bound) < 1e9 ? r.bound : -kInf;
+  st.bound = std::abs(r.bound) < plausible ? r.bound : -kInf;
   if (r.has_solution)
     st.kind = Stage::solution;
   else if (r.proven_infeasible && !r.time_limit)
@@ -1176,9 +1180,12 @@ Schedule arc_schedule(const ColumnModel& m, const std::vector<double>& x) {
 Stage run_arc_cbc(ArcModel& a, const MilpOptions& opt, CbcLogHandler& handler, double seconds,
                   double increment, double cutoff, MilpReport& rep) {
   const Clock::time_point mip0 = Clock::now();
+  // The LP handed over was just optimised: a bound far beyond its value is not believable.
+  const double plausible =
+      a.solver.isProvenOptimal() ? 1e3 * std::max(1e3, std::abs(a.solver.getObjValue())) : 1e9;
   const CbcOutcome r = run_cbc(a.solver, handler, opt, seconds, increment, cutoff);
   rep.mip_s += seconds_since(mip0);
-  Stage st = stage_of(r);
+  Stage st = stage_of(r, plausible);
   if (st.kind == Stage::solution) st.schedule = arc_schedule(a.bm.m, r.solution);
   return st;
 }
@@ -1188,6 +1195,7 @@ Stage run_arc_cbc(ArcModel& a, const MilpOptions& opt, CbcLogHandler& handler, d
 // over a periodic day each vertiport sees as many departures as arrivals (sum its flow balance
 // over the day), so there are as many flights A -> B as B -> A.
 long long flights_at_least(const sdk::PlanningInputs& in, double lp) {
+  if (!(lp > 0.0) || !std::isfinite(lp)) return 0;
   const auto n = static_cast<long long>(std::ceil(lp - 1e-4 * std::max(1.0, std::fabs(lp))));
   return in.vertiports == 2 && n % 2 != 0 ? n + 1 : n;
 }
@@ -1356,6 +1364,7 @@ MilpReport solve_fleet_milp_report(const sdk::PlanningInputs& in, const MilpOpti
     if (solver.isProvenOptimal()) {
       const double n = solver.getObjValue();
       flights_lo = flights_at_least(in, n);
+      rep.flights_lp = n;
     }
     flights_lo =
         std::max(flights_lo, flights_at_least(in, static_cast<double>(arc.bm.demanded_flights)));
@@ -1504,7 +1513,8 @@ MilpReport solve_fleet_milp_report(const sdk::PlanningInputs& in, const MilpOpti
         take(std::move(s.schedule));
         const auto nb = static_cast<double>(flights_at_least(in, s.bound));
         bound = std::max(
-            bound, std::min(fleet + alpha * std::max<double>(nb, flights_lo), plan.objective));
+            bound, std::min(fleet + alpha * std::max<double>(nb, static_cast<double>(flights_here)),
+                            plan.objective));
         if (s.finished && nb >= static_cast<double>(flight_count(plan))) {
           proven = true;
           how = fleet == fleet_lo ? "fleet at its LP bound, flights by branch and cut"
@@ -1514,7 +1524,9 @@ MilpReport solve_fleet_milp_report(const sdk::PlanningInputs& in, const MilpOpti
       }
       if (s.kind != Stage::infeasible) {
         if (s.bound > -1e30)
-          bound = std::max(bound, fleet + alpha * std::max<double>(s.bound, flights_lo));
+          bound =
+              std::max(bound, fleet + alpha * static_cast<double>(std::max(
+                                                  flights_at_least(in, s.bound), flights_here)));
         break;  // time limit (or CBC gave up)
       }
       rep.fleet_lower_bound = fleet + 1;  // proven: no schedule with this fleet

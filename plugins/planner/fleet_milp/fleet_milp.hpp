@@ -80,6 +80,7 @@ struct MilpReport {
   double lp_s = 0.0;                        // own root LP solves before branch and cut
   double mip_s = 0.0;                       // CbcMain1
   std::int64_t flights_lower_bound = 0;     // LP bound on flights at fleet_lower_bound
+  double flights_lp = 0.0;                  // the flights LP behind it (before rounding up)
   std::int64_t columns_fixed = 0;           // integer columns fixed to 0 by reduced-cost fixing
   int dive_rounds = 0;                      // LP re-solves of the fractional dive
   double dive_s = 0.0;                      // time in the fractional dive

@@ -8,6 +8,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -272,6 +275,31 @@ TEST(FleetMilp, ParkingLimitsMakeItInfeasible) {
   const sdk::Plan none = solve_fleet_milp(in, options());
   EXPECT_EQ(none.status, sdk::PlanStatus::infeasible) << none.message;
   EXPECT_NE(none.message.find("no parking pad"), std::string::npos) << none.message;
+}
+
+// The model goes to an MPS file (integer columns as UI bounds) before the solve; a folder that does
+// not exist is an error, not a silent skip.
+TEST(FleetMilp, ModelFileIsWrittenAsMps) {
+  namespace fs = std::filesystem;
+  const sdk::PlanningInputs in = shuttle(2, 1, {1800.0, 1800.0});
+  MilpOptions opt = options();
+  opt.model_file = (fs::temp_directory_path() / "vertisim-fleet-milp-model.mps").string();
+  fs::remove(opt.model_file);
+  const MilpReport r = solve_fleet_milp_report(in, opt);
+  ASSERT_EQ(r.plan.status, sdk::PlanStatus::optimal) << r.plan.message;
+  std::ifstream file(opt.model_file);
+  ASSERT_TRUE(file.good());
+  std::stringstream text;
+  text << file.rdbuf();
+  for (const char* section : {"ROWS", "COLUMNS", "RHS", "BOUNDS", " UI BOUND ", "ENDATA"})
+    EXPECT_NE(text.str().find(section), std::string::npos) << section;
+  EXPECT_FALSE(fs::exists(opt.model_file + ".part"));
+  fs::remove(opt.model_file);
+
+  opt.model_file = "/nonexistent-folder/model.mps";
+  const sdk::Plan bad = solve_fleet_milp(in, opt);
+  EXPECT_EQ(bad.status, sdk::PlanStatus::error);
+  EXPECT_NE(bad.message.find("/nonexistent-folder/model.mps"), std::string::npos) << bad.message;
 }
 
 TEST(FleetMilp, PeriodicDayClosesAndFlowsAreConserved) {

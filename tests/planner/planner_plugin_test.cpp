@@ -41,6 +41,7 @@ TEST(FleetMilpPlanner, DefaultsMatchTheDesign) {
   EXPECT_DOUBLE_EQ(o.flight_weight, 1e-5);
   EXPECT_EQ(o.formulation, Formulation::strengthened);
   EXPECT_EQ(o.log_level, 1);
+  EXPECT_TRUE(o.model_file.empty());
   EXPECT_TRUE(o.count_boundary_aircraft);
   EXPECT_TRUE(o.forbid_below_reserve);
 }
@@ -53,7 +54,8 @@ TEST(FleetMilpPlanner, ReadsItsParameters) {
                                  {"seed", "9"},
                                  {"flight_weight", "0.001"},
                                  {"formulation", "plain"},
-                                 {"log_level", "0"}}));
+                                 {"log_level", "0"},
+                                 {"model_file", "out/model.mps"}}));
   const MilpOptions& o = planner.options();
   EXPECT_DOUBLE_EQ(o.time_limit_s, 120.0);
   EXPECT_DOUBLE_EQ(o.relative_gap, 0.01);
@@ -62,6 +64,7 @@ TEST(FleetMilpPlanner, ReadsItsParameters) {
   EXPECT_DOUBLE_EQ(o.flight_weight, 0.001);
   EXPECT_EQ(o.formulation, Formulation::plain);
   EXPECT_EQ(o.log_level, 0);
+  EXPECT_EQ(o.model_file, "out/model.mps");
 }
 
 TEST(FleetMilpPlanner, RejectsBadParameters) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -1125,6 +1126,28 @@ Stage stage_of(const CbcOutcome& r, double plausible) {
   return st;
 }
 
+// Writes the loaded MILP as MPS under a temporary name, then renames it: a reader never sees a
+// half-written file. Returns false when the file could not be written.
+bool write_model(OsiClpSolverInterface& solver, const std::vector<int>& integers,
+                 const std::string& file) {
+  const std::string written = file + ".part";
+  std::error_code ec;
+  std::filesystem::remove(written, ec);
+  // ClpModel's writer, uncompressed, to exactly this name (the Osi one may append ".gz"), on a
+  // copy that is told which columns are integer (the solver keeps that on the Osi side).
+  try {
+    ClpSimplex copy(*solver.getModelPtr());
+    for (int c : integers) copy.setInteger(c);
+    if (copy.writeMps(written.c_str(), 0, 2, 1.0) != 0) return false;
+  } catch (...) {  // CoinMpsIO throws CoinError when it cannot open the file
+    return false;
+  }
+  if (!std::filesystem::exists(written, ec)) return false;
+  std::filesystem::rename(written, file, ec);
+  if (ec) std::filesystem::remove(written, ec);
+  return !ec;
+}
+
 // The arc model loaded into CLP.
 struct ArcModel {
   BuiltModel bm;
@@ -1284,6 +1307,17 @@ MilpReport solve_fleet_milp_report(const sdk::PlanningInputs& in, const MilpOpti
   load_arc_model(in, opt, handler, arc, rep, log);
   OsiClpSolverInterface& solver = arc.solver;
   const ColumnModel& m = arc.bm.m;
+  if (!opt.model_file.empty()) {
+    if (!write_model(solver, m.integers, opt.model_file)) {
+      plan.status = sdk::PlanStatus::error;
+      plan.message = "could not write the model to '" + opt.model_file +
+                     "' (does its folder exist and is it writable?)";
+      log.error("planner: " + plan.message);
+      return finish();
+    }
+    log.info("planner: model written to '" + opt.model_file + "' (MPS, " +
+             to_string(opt.formulation) + " formulation)");
+  }
   const int F = arc.bm.fleet_col;
 
   // The plain form solves fleet + α · flights scaled by 1/α: integer costs (1/α per aircraft,

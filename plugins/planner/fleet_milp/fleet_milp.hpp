@@ -60,6 +60,9 @@ struct MilpOptions {
   double flight_weight = 1e-5;  // α; α · (number of flights) must stay below 1
   Formulation formulation = Formulation::strengthened;
   int log_level = 1;  // CBC verbosity 0 (silent) .. 4; messages go to sdk::Log at debug level
+  // When set, the MILP as built (this formulation, integer columns marked) is written to this
+  // file in MPS format before solving, for other solvers or for inspection.
+  std::string model_file;
 
   // Comparison switches that reproduce the paper's statement without its fixes. Plans solved
   // with either switch off are NOT valid (verify_plan reports why); tests use them to show what

@@ -13,13 +13,14 @@ void FleetMilpPlanner::configure(const sdk::PluginContext& context) {
   if (!(o.time_limit_s > 0.0)) params.fail("time_limit", "must be greater than zero");
   o.relative_gap = params.fraction("relative_gap", 0.0, {0.0, 1.0});
   o.threads = static_cast<int>(params.integer("threads", 1, {1.0, 64.0}));
-  o.seed = static_cast<std::uint64_t>(
-      params.integer("seed", static_cast<std::int64_t>(context.seed & 0x7fffffffULL), {0.0, 2147483647.0}));
+  o.seed = static_cast<std::uint64_t>(params.integer(
+      "seed", static_cast<std::int64_t>(context.seed & 0x7fffffffULL), {0.0, 2147483647.0}));
   o.flight_weight = params.number("flight_weight", 1e-5, {0.0, 1.0});
   o.formulation = params.choice("formulation", {"strengthened", "plain"}, "strengthened") == "plain"
                       ? Formulation::plain
                       : Formulation::strengthened;
   o.log_level = static_cast<int>(params.integer("log_level", 1, {0.0, 4.0}));
+  o.model_file = params.string("model_file", "");
   options_ = o;
   log_ = context.log;
 }

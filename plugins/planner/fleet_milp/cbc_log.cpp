@@ -26,6 +26,8 @@ int CbcLogHandler::print() {
   return 0;
 }
 
-CoinMessageHandler* CbcLogHandler::clone() const { return new CbcLogHandler(*this); }
+CoinMessageHandler* CbcLogHandler::clone() const {
+  return new CbcLogHandler(*this);
+}
 
 }  // namespace vertisim::plugins::planner

@@ -302,6 +302,30 @@ TEST(FleetMilp, ModelFileIsWrittenAsMps) {
   EXPECT_NE(bad.message.find("/nonexistent-folder/model.mps"), std::string::npos) << bad.message;
 }
 
+// The coarse pass (K/2 levels, lifted to K) only supplies a first schedule: with and without it
+// the solver proves the same optimum, and the lifted schedule is a valid K-level plan.
+TEST(FleetMilp, CoarsePassGivesTheSameOptimum) {
+  int lifted = 0;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    const sdk::PlanningInputs in = test::random_instance(seed, 2, 12, 24, seed % 3 == 0);
+    MilpOptions with = options();
+    MilpOptions without = options();
+    without.coarse_first = false;
+    const MilpReport a = solve_fleet_milp_report(in, with);
+    const MilpReport b = solve_fleet_milp_report(in, without);
+    ASSERT_EQ(a.plan.status, b.plan.status) << "seed " << seed << ": " << a.plan.message;
+    EXPECT_EQ(b.coarse_fleet, -1);
+    if (a.plan.status != sdk::PlanStatus::optimal) continue;
+    EXPECT_EQ(a.plan.fleet_size, b.plan.fleet_size) << "seed " << seed;
+    EXPECT_EQ(flights_of(a.plan), flights_of(b.plan)) << "seed " << seed;
+    expect_valid(in, a.plan);
+    if (a.coarse_fleet < 0) continue;
+    ++lifted;  // a coarse schedule is never better than the fine optimum
+    EXPECT_GE(a.coarse_fleet, a.plan.fleet_size) << "seed " << seed;
+  }
+  EXPECT_GE(lifted, 4);
+}
+
 TEST(FleetMilp, PeriodicDayClosesAndFlowsAreConserved) {
   const sdk::PlanningInputs in = test::random_instance(11, 3, 16, 5, true);
   const sdk::Plan plan = solve_fleet_milp(in, options());

@@ -63,6 +63,10 @@ struct MilpOptions {
   // When set, the MILP as built (this formulation, integer columns marked) is written to this
   // file in MPS format before solving, for other solvers or for inspection.
   std::string model_file;
+  // Strengthened form, K >= 24 and even: solve the day on K/2 levels first (with 40 % of the
+  // time limit) and lift its schedule to K levels as the first incumbent; when it meets the
+  // K-level bounds the dive is not needed.
+  bool coarse_first = true;
 
   // Comparison switches that reproduce the paper's statement without its fixes. Plans solved
   // with either switch off are NOT valid (verify_plan reports why); tests use them to show what
@@ -87,6 +91,8 @@ struct MilpReport {
   std::int64_t columns_fixed = 0;           // integer columns fixed to 0 by reduced-cost fixing
   int dive_rounds = 0;                      // LP re-solves of the fractional dive
   double dive_s = 0.0;                      // time in the fractional dive
+  double coarse_s = 0.0;                    // the coarse pass on K/2 levels, lift included
+  int coarse_fleet = -1;                    // fleet of the lifted coarse schedule; -1: none
   std::vector<std::string> verification;    // verify_plan() of the returned plan (empty = valid)
 };
 

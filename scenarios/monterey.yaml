@@ -32,7 +32,7 @@ fleet:
 
 # The fleet planner's grid: `vertisim plan`, and runs with dispatch.optimized (which size the fleet
 # by the plan instead of `fleet`): the paper's 5-min steps and 32 levels of 2.5 %. This day's plan
-# is proven optimal in about 70 s on two cores (docs/performance.md); for a quick look plan on 8
+# is proven optimal in about 40 s on two cores (docs/performance.md); for a quick look plan on 8
 # levels of 10 % (about 4 s): --set planning.soc_levels=8
 planning:
   step: 5 min

@@ -9,7 +9,8 @@
 //
 // Counters: fleet, flights, status (0 optimal, 1 feasible, 2 infeasible, 3 time limit, 4 error),
 // rows / cols / int_cols of the formulation, lp (root LP bound), bound (best bound), gap,
-// fleet_lb / flights_lb (proven lower bounds), build / lp_s / dive_s / mip_s (seconds per phase).
+// fleet_lb / flights_lb (proven lower bounds), build / lp_s / dive_s / mip_s / coarse_s (seconds
+// per phase; coarse_s: the K/2-level pass, which includes its own phases).
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -60,6 +61,7 @@ void solve(benchmark::State& state, int vertiports, int levels, Formulation form
   state.counters["fleet_lb"] = r.fleet_lower_bound;
   state.counters["flights_lb"] = static_cast<double>(r.flights_lower_bound);
   state.counters["dive_s"] = r.dive_s;
+  state.counters["coarse_s"] = r.coarse_s;
   state.counters["build"] = r.build_s;
   state.counters["lp_s"] = r.lp_s;
   state.counters["mip_s"] = r.mip_s;

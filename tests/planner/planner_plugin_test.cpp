@@ -42,6 +42,7 @@ TEST(FleetMilpPlanner, DefaultsMatchTheDesign) {
   EXPECT_EQ(o.formulation, Formulation::strengthened);
   EXPECT_EQ(o.log_level, 1);
   EXPECT_TRUE(o.model_file.empty());
+  EXPECT_TRUE(o.coarse_first);
   EXPECT_TRUE(o.count_boundary_aircraft);
   EXPECT_TRUE(o.forbid_below_reserve);
 }
@@ -55,7 +56,8 @@ TEST(FleetMilpPlanner, ReadsItsParameters) {
                                  {"flight_weight", "0.001"},
                                  {"formulation", "plain"},
                                  {"log_level", "0"},
-                                 {"model_file", "out/model.mps"}}));
+                                 {"model_file", "out/model.mps"},
+                                 {"coarse_first", "false"}}));
   const MilpOptions& o = planner.options();
   EXPECT_DOUBLE_EQ(o.time_limit_s, 120.0);
   EXPECT_DOUBLE_EQ(o.relative_gap, 0.01);
@@ -65,6 +67,7 @@ TEST(FleetMilpPlanner, ReadsItsParameters) {
   EXPECT_EQ(o.formulation, Formulation::plain);
   EXPECT_EQ(o.log_level, 0);
   EXPECT_EQ(o.model_file, "out/model.mps");
+  EXPECT_FALSE(o.coarse_first);
 }
 
 TEST(FleetMilpPlanner, RejectsBadParameters) {

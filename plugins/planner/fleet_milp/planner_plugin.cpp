@@ -21,6 +21,7 @@ void FleetMilpPlanner::configure(const sdk::PluginContext& context) {
                       : Formulation::strengthened;
   o.log_level = static_cast<int>(params.integer("log_level", 1, {0.0, 4.0}));
   o.model_file = params.string("model_file", "");
+  o.coarse_first = params.boolean("coarse_first", true);
   options_ = o;
   log_ = context.log;
 }

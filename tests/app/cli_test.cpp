@@ -278,6 +278,27 @@ TEST(Cli, PlanWritesSchedulesAndARunFliesItWithZeroSpill) {
     EXPECT_EQ(summary_value(saved.output, m), summary_value(solved.output, m)) << m;
 }
 
+// The paper's scenario on its own grid (5-min steps, 32 levels of 2.5 %, parking limits): the
+// plan is proven optimal (28 aircraft, docs/performance.md; about 45 s) and the run that flies
+// it serves every passenger with that fleet and flies every planned flight.
+TEST(Cli, ThePaperScenarioIsPlannedOptimallyAndFlownWithZeroSpill) {
+  const TempFolder folder("paper-plan");
+  const std::string plan_dir = (folder.path() / "plan").string();
+  const Result plan = vertisim("plan " + kDefaultScenario + " -o " + plan_dir);
+  ASSERT_EQ(plan.exit_code, 0) << plan.output;
+  EXPECT_NE(plan.output.find("33 levels"), std::string::npos) << plan.output;
+  EXPECT_EQ(plan_fleet(plan.output), 28) << plan.output;
+  const Result run = vertisim("run " + kDefaultScenario + kOptimized +
+                              " --set planning.plan=" + plan_dir + " --no-outputs");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_EQ(summary_value(run.output, "fleet.size"), 28.0) << run.output;
+  EXPECT_EQ(summary_value(run.output, "passengers.unserved"), 0.0) << run.output;
+  EXPECT_EQ(summary_value(run.output, "passengers.waiting_at_end"), 0.0) << run.output;
+  EXPECT_EQ(summary_value(run.output, "plan.flights.flown"),
+            summary_value(run.output, "plan.flights.planned"))
+      << run.output;
+}
+
 TEST(Cli, AStalePlanIsRefusedWithTheFirstDifference) {
   const TempFolder folder("stale-plan");
   const std::string plan_dir = (folder.path() / "plan").string();

@@ -42,6 +42,8 @@ std::optional<LiftedSchedule> lift_schedule(const sdk::PlanningInputs& fine,
   auto key = [&](int i, int k, int avail) {
     return (static_cast<long long>(i) * (Kc + 1) + k) * (2LL * S + 1) + avail;
   };
+  for (const sdk::StartingAircraft& a : start)
+    if (a.available_step < 0 || a.available_step >= S) return std::nullopt;  // an arc over a day
   std::vector<int> fine_start(start.size());
   for (std::size_t a = 0; a < start.size(); ++a) fine_start[a] = 2 * start[a].soc_level;
   LiftedSchedule out;

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -12,12 +11,6 @@ namespace vertisim::flight {
 namespace {
 
 constexpr double kSliverM = 1e-6;  // pieces shorter than this merge into their neighbour
-
-std::string miles(double m) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f mi", m / kMile);
-  return buf;
-}
 
 }  // namespace
 
@@ -31,16 +24,23 @@ FlightPlan::FlightPlan(Route route, const ProfileSpec& profile, double origin_el
   if (!std::isfinite(origin_elevation_m) || !std::isfinite(destination_elevation_m))
     throw std::invalid_argument("flight plan: vertiport elevations must be finite");
   const double top = std::max(origin_elevation_m, destination_elevation_m);
+  const double total = route_.distance_m();
+  // The full profile, or the truncated one on a short route (ProfileSpec::fit).
+  try {
+    fit_ = profile_.fit(total, top - origin_elevation_m, top - destination_elevation_m);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("flight plan: ") + e.what());
+  }
   cruise_altitude_m_ = top + profile_.cruise_altitude_agl_m();
+  if (fit_.truncated) cruise_altitude_m_ -= fit_.cruise_lowering_m;
 
   // Signed altitude change of each phase; climb and descent absorb the elevation difference.
   const auto idx = [](FlightPhase p) { return phase_index(p); };
   climb_[idx(FlightPhase::hover_climb)] = profile_.hover_climb.altitude_change_m;
   climb_[idx(FlightPhase::climb_transition)] = profile_.climb_transition.altitude_change_m;
-  climb_[idx(FlightPhase::climb)] = profile_.climb.altitude_change_m + (top - origin_elevation_m);
+  climb_[idx(FlightPhase::climb)] = fit_.climb_altitude_change_m;
   climb_[idx(FlightPhase::cruise)] = 0.0;
-  climb_[idx(FlightPhase::descent)] =
-      -(profile_.descent.altitude_change_m + (top - destination_elevation_m));
+  climb_[idx(FlightPhase::descent)] = -fit_.descent_altitude_change_m;
   climb_[idx(FlightPhase::descent_transition)] = -profile_.descent_transition.altitude_change_m;
   climb_[idx(FlightPhase::hover_descent)] = -profile_.hover_descent.altitude_change_m;
 
@@ -52,16 +52,6 @@ FlightPlan::FlightPlan(Route route, const ProfileSpec& profile, double origin_el
     distance_[idx(ph)] = dv / p.slope;
     duration_[idx(ph)] = dv / p.vertical_speed_mps;
     fixed += distance_[idx(ph)];
-  }
-  const double total = route_.distance_m();
-  if (fixed > total + kSliverM) {
-    throw std::invalid_argument(
-        "flight plan: route of " + miles(total) + " is too short for the profile: climb and " +
-        "descent need " + miles(fixed) + " of horizontal distance (climb transition " +
-        miles(distance_[idx(FlightPhase::climb_transition)]) + ", climb " +
-        miles(distance_[idx(FlightPhase::climb)]) + ", descent " +
-        miles(distance_[idx(FlightPhase::descent)]) + ", descent transition " +
-        miles(distance_[idx(FlightPhase::descent_transition)]) + ")");
   }
   distance_[idx(FlightPhase::cruise)] = std::max(0.0, total - fixed);
 
@@ -253,6 +243,9 @@ void fly(const FlightPlan& plan, const FlightConditions& c, const sdk::WindModel
   r.soc_used = e_total / capacity;
   r.final_soc = c.initial_soc - r.soc_used;
   r.below_reserve = r.final_soc < spec.reserve_soc;
+  r.truncated = plan.truncated();
+  r.cruise_altitude_m = plan.cruise_altitude_m();
+  r.cruise_altitude_agl_m = plan.cruise_altitude_agl_m();
   r.cruise_segments = cruise_segments;
   r.rta_fallbacks = rta;
   r.check_failures = failures;

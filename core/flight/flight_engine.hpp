@@ -15,7 +15,11 @@
 // - air density: ISA at the segment's mid altitude (above mean sea level);
 // - energy += P · Δt; SoC = initial − energy / capacity.
 // Cruise altitude lies `profile.cruise_altitude_agl_m()` above the higher of the two vertiports;
-// the climb (descent) absorbs the elevation difference on the lower side.
+// the climb (descent) absorbs the elevation difference on the lower side. A route too short for
+// the full profile flies the truncated profile (flight_profile.hpp, ProfileSpec::fit): the
+// cruise altitude is lowered until climb and descent fit, every phase keeping its vertical speed
+// and slope; FlightPlan::truncated() and FlightResult::truncated say so, and
+// cruise_altitude_m() / cruise_altitude_agl_m() give the altitude flown.
 //
 // Fast path: build a FlightPlan once per (route, profile, elevations) and call
 // fly(plan, conditions, wind, aircraft, result) with a reused FlightResult: no heap allocation
@@ -73,8 +77,10 @@ struct PlanSegment {
 
 class FlightPlan {
  public:
-  // Throws std::invalid_argument if the profile is invalid or the route is too short for the
-  // climb and descent (the message gives both distances).
+  // Flies the full profile on a route at least its non-cruise distance long, else the truncated
+  // profile (ProfileSpec::fit). Throws std::invalid_argument if the profile is invalid or the
+  // route is shorter than even the truncated profile (the message gives the route's length, the
+  // shortest flyable route and the full profile's distance).
   FlightPlan(Route route, const ProfileSpec& profile, double origin_elevation_m = 0.0,
              double destination_elevation_m = 0.0);
 
@@ -83,7 +89,13 @@ class FlightPlan {
   const std::vector<PlanSegment>& segments() const { return segments_; }
   double origin_elevation_m() const { return origin_elevation_m_; }
   double destination_elevation_m() const { return destination_elevation_m_; }
-  double cruise_altitude_m() const { return cruise_altitude_m_; }  // MSL
+  double cruise_altitude_m() const { return cruise_altitude_m_; }  // MSL, as flown
+  // Cruise altitude flown above the higher vertiport (the profile's, less the truncation).
+  double cruise_altitude_agl_m() const { return fit_.cruise_altitude_agl_m; }
+  // True when the route is too short for the full profile and flies the truncated one.
+  bool truncated() const { return fit_.truncated; }
+  // How the profile fits this route: truncation, altitudes flown, full and shortest distances.
+  const ProfileFit& fit() const { return fit_; }
   // Horizontal distance, fixed duration and altitude change of each phase (cruise: duration 0).
   double phase_distance_m(FlightPhase phase) const { return distance_[phase_index(phase)]; }
   double phase_duration_s(FlightPhase phase) const { return duration_[phase_index(phase)]; }
@@ -95,6 +107,7 @@ class FlightPlan {
   double origin_elevation_m_ = 0.0;
   double destination_elevation_m_ = 0.0;
   double cruise_altitude_m_ = 0.0;
+  ProfileFit fit_;
   std::array<double, kPhaseCount> distance_{};
   std::array<double, kPhaseCount> duration_{};
   std::array<double, kPhaseCount> climb_{};
@@ -129,6 +142,9 @@ struct FlightResult {
   double final_soc = 0.0;
   double soc_used = 0.0;       // energy / capacity
   bool below_reserve = false;  // final SoC below the aircraft's reserve
+  bool truncated = false;      // flown on the truncated profile (route shorter than the full one)
+  double cruise_altitude_m = 0.0;      // MSL, as flown (the plan's)
+  double cruise_altitude_agl_m = 0.0;  // above the higher vertiport, as flown
   std::uint32_t cruise_segments = 0;
   std::uint32_t rta_fallbacks = 0;   // cruise segments flown by the RTA rule
   std::uint32_t check_failures = 0;  // wind-triangle invariant violations (should stay 0)

@@ -1,5 +1,6 @@
 #include "flight/flight_profile.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -67,9 +68,58 @@ const PhaseSpec& ProfileSpec::phase(FlightPhase p) const {
                               "' has no phase spec");
 }
 
-double ProfileSpec::min_route_distance_m() const {
+double ProfileSpec::full_profile_distance_m() const {
   return climb_transition.horizontal_distance_m() + climb.horizontal_distance_m() +
          descent.horizontal_distance_m() + descent_transition.horizontal_distance_m();
+}
+
+double ProfileSpec::shortest_route_distance_m() const {
+  return fit(full_profile_distance_m()).shortest_distance_m;
+}
+
+ProfileFit ProfileSpec::fit(double route_m, double climb_extra_m, double descent_extra_m) const {
+  constexpr double kToleranceM = 1e-6;  // as the flight plan's sliver
+  if (!std::isfinite(route_m) || !(route_m >= 0.0))
+    throw std::invalid_argument("profile: route distance must be finite and >= 0");
+  if (!std::isfinite(climb_extra_m) || !std::isfinite(descent_extra_m) || climb_extra_m < 0.0 ||
+      descent_extra_m < 0.0)
+    throw std::invalid_argument("profile: elevation differences must be finite and >= 0");
+  ProfileFit f;
+  // The full profile; the sums are formed in the order the flight plan has always used, so a
+  // route that fits the full profile gets bit-identical phases.
+  const double climb_full = climb.altitude_change_m + climb_extra_m;
+  const double descent_full = descent.altitude_change_m + descent_extra_m;
+  const double ct = climb_transition.altitude_change_m / climb_transition.slope;
+  const double dt = descent_transition.altitude_change_m / descent_transition.slope;
+  f.full_distance_m = ct + climb_full / climb.slope + descent_full / descent.slope + dt;
+  // Δ can grow until the climb or the descent, whichever changes less altitude, has none left.
+  const double lowering_max = std::min(climb_full, descent_full);
+  f.shortest_distance_m = ct + (climb_full - lowering_max) / climb.slope +
+                          (descent_full - lowering_max) / descent.slope + dt;
+  f.cruise_altitude_agl_m = cruise_altitude_agl_m();
+  f.climb_altitude_change_m = climb_full;
+  f.descent_altitude_change_m = descent_full;
+  if (f.full_distance_m <= route_m + kToleranceM) return f;
+
+  if (f.shortest_distance_m > route_m + kToleranceM) {
+    char buf[400];
+    std::snprintf(buf, sizeof buf,
+                  "route of %.2f mi (%.0f m) is too short: the shortest flyable route is %.2f mi "
+                  "(%.0f m), the truncated profile at its lowest cruise altitude, %.0f ft AGL, "
+                  "on top of the transitions; the full profile (cruise at %.0f ft AGL) "
+                  "needs %.2f mi",
+                  route_m / kMile, route_m, f.shortest_distance_m / kMile, f.shortest_distance_m,
+                  (f.cruise_altitude_agl_m - lowering_max) / kFoot, f.cruise_altitude_agl_m / kFoot,
+                  f.full_distance_m / kMile);
+    throw std::invalid_argument(buf);
+  }
+  f.truncated = true;
+  const double per_metre = 1.0 / climb.slope + 1.0 / descent.slope;  // metres of route per metre
+  f.cruise_lowering_m = std::min((f.full_distance_m - route_m) / per_metre, lowering_max);
+  f.cruise_altitude_agl_m -= f.cruise_lowering_m;
+  f.climb_altitude_change_m = std::max(0.0, climb_full - f.cruise_lowering_m);
+  f.descent_altitude_change_m = std::max(0.0, descent_full - f.cruise_lowering_m);
+  return f;
 }
 
 void ProfileSpec::validate() const {

@@ -15,6 +15,23 @@
 // +300 ft at 300 ft/min, 6.1 % (60 s, 1499 m); climb +1100 ft at 550 ft/min, 5.4 % (120 s,
 // 6209 m) → cruise at 1450 ft AGL; descent −1100 ft at 620 ft/min, 5.4 % (106.5 s, 6209 m);
 // descent transition −300 ft at 300 ft/min, 6.1 % (60 s); hover descent 50 ft at 300 ft/min (10 s).
+//
+// Short routes — the truncated profile (decision; docs/flight-model.md, "Short routes"). A route
+// at least full_profile_distance_m() long (9.58 mi by default: the horizontal distance of climb
+// transition + climb + descent + descent transition) flies the profile above, unchanged. A
+// shorter route flies the same seven phases with the cruise altitude lowered by
+//   Δ = (full_profile_distance − route) / (1/slope_climb + 1/slope_descent),
+// which takes Δ off both the climb's and the descent's altitude change (the same factor with
+// the default profile, where both are 1100 ft) and leaves a zero-length cruise, as the full
+// profile has at exactly full_profile_distance_m(). Every phase keeps its vertical speed and
+// slope, hence its ground speed, airspeed and power: only the climb and the descent get shorter
+// (and fly in slightly denser air). The hover and transition phases are the vertiport's procedure
+// and stay whole. Duration and energy are continuous in the route length at the boundary. The
+// shortest flyable route, shortest_route_distance_m() (1.86 mi by default), cruises at the top of
+// the transitions (350 ft AGL by default, where climb and descent have no altitude left: the
+// transitions alone); a shorter route is refused with a message naming that minimum. With
+// vertiports at different elevations the climb (descent) also absorbs the elevation difference,
+// which stays; fit() computes all of it.
 
 #include <array>
 #include <limits>
@@ -56,6 +73,18 @@ struct PhaseSpec {
   double horizontal_speed_mps() const { return vertical_speed_mps / slope; }
 };
 
+// How a profile fits one route (ProfileSpec::fit; the truncated profile of short routes).
+struct ProfileFit {
+  bool truncated = false;              // the route is shorter than the full profile's distance
+  double cruise_lowering_m = 0.0;      // Δ: the cruise altitude lies this far below the profile's
+  double cruise_altitude_agl_m = 0.0;  // flown cruise altitude above the higher vertiport
+  // Altitude change flown in climb and in descent (≥ 0, including the elevation difference).
+  double climb_altitude_change_m = 0.0;
+  double descent_altitude_change_m = 0.0;
+  double full_distance_m = 0.0;      // non-cruise horizontal distance of the full profile
+  double shortest_distance_m = 0.0;  // the shortest flyable route (the truncated limit)
+};
+
 struct ProfileSpec {
   PhaseSpec hover_climb{300.0 * kFootPerMinute, kVertical, 50.0 * kFoot};
   PhaseSpec climb_transition{300.0 * kFootPerMinute, 0.061, 300.0 * kFoot};
@@ -76,7 +105,8 @@ struct ProfileSpec {
 
   // Hover fix height above the FATO (= hover_climb.altitude_change_m).
   double hover_fix_agl_m() const { return hover_climb.altitude_change_m; }
-  // Cruise altitude above the higher of the two vertiports.
+  // Cruise altitude above the higher of the two vertiports (of the full profile; a truncated
+  // flight cruises lower: ProfileFit, FlightPlan::cruise_altitude_agl_m()).
   double cruise_altitude_agl_m() const {
     return hover_climb.altitude_change_m + climb_transition.altitude_change_m +
            climb.altitude_change_m;
@@ -85,9 +115,24 @@ struct ProfileSpec {
   void close_altitude_budget();
   // The non-cruise phase spec of `phase` (cruise and hold have none: throws).
   const PhaseSpec& phase(FlightPhase phase) const;
-  // Horizontal distance of climb transition + climb + descent + descent transition: the shortest
-  // route the profile can fly (with a zero-length cruise).
-  double min_route_distance_m() const;
+  // Horizontal distance of climb transition + climb + descent + descent transition (vertiports at
+  // the same elevation): the shortest route that flies the full profile (with a zero-length
+  // cruise); shorter routes fly the truncated profile.
+  double full_profile_distance_m() const;
+  // The same as full_profile_distance_m() (its name before short routes could be flown).
+  double min_route_distance_m() const { return full_profile_distance_m(); }
+  // The shortest route the truncated profile can fly (vertiports at the same elevation): the
+  // cruise altitude lowered to the top of the transitions, zero-length cruise. With the default
+  // profile the two transitions' horizontal distance, 1.86 mi.
+  double shortest_route_distance_m() const;
+  // How the profile fits a route of `route_distance_m` whose climb (descent) also absorbs
+  // `climb_extra_m` (`descent_extra_m`) ≥ 0 of elevation difference: the higher vertiport's
+  // elevation minus the origin's (destination's). Routes within 1e-6 m of a limit count as
+  // reaching it. Expects a validated profile. Throws std::invalid_argument, naming the route's
+  // length, the shortest flyable route and the full profile's distance, if the route is shorter
+  // than the truncated minimum.
+  ProfileFit fit(double route_distance_m, double climb_extra_m = 0.0,
+                 double descent_extra_m = 0.0) const;
 
   // Throws std::invalid_argument naming the first bad field: non-positive speeds or altitude
   // changes, non-positive slopes (hover phases must be vertical, the others not), a descent

@@ -3,6 +3,7 @@ add_executable(flight_tests
   atmosphere_test.cpp
   wind_triangle_test.cpp
   profile_route_test.cpp
+  short_route_test.cpp
   lift_cruise_test.cpp
   flight_engine_test.cpp
   flight_table_test.cpp

@@ -293,7 +293,8 @@ TEST(FlightEngine, PassengersAndConditions) {
   EXPECT_NEAR(empty.duration_s, full.duration_s, 1e-9);
   EXPECT_THROW(fly_miles(80.0, calm, default_profile(), false, 5), std::invalid_argument);
   EXPECT_THROW(fly_miles(80.0, calm, default_profile(), false, -1), std::invalid_argument);
-  EXPECT_THROW(fly_miles(5.0, calm), std::invalid_argument);
+  // Shorter than even the truncated profile (1.86 mi); 5 mi flies it (short_route_test.cpp).
+  EXPECT_THROW(fly_miles(1.5, calm), std::invalid_argument);
 }
 
 // The sanity targets, and the figures of the report.

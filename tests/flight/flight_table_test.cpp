@@ -116,7 +116,8 @@ TEST(FlightTable, OneDirectionAndErrors) {
   // Calm: every hour alike.
   EXPECT_EQ(t.rows[0].energy_j, t.rows[9].energy_j);
 
-  s.routes.push_back({{"A", test::kMonterey, 0.0}, {"near", test::study_b(3), 0.0}});
+  // Shorter than even the truncated profile (1.86 mi).
+  s.routes.push_back({{"A", test::kMonterey, 0.0}, {"near", test::study_b(1.5), 0.0}});
   try {
     compute_flight_table(s, plugins::CalmWind(), aircraft, default_profile());
     FAIL();

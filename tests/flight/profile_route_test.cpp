@@ -139,7 +139,9 @@ TEST(Route, ReversedAndCourses) {
 }
 
 TEST(FlightPlan, TooShortRouteIsAClearError) {
-  const Route r(test::kMonterey, test::study_b(5.0));
+  // 5 mi now flies the truncated profile (short_route_test.cpp); 1.5 mi is shorter than even the
+  // transitions (1.86 mi).
+  const Route r(test::kMonterey, test::study_b(1.5));
   ProfileSpec p;
   p.close_altitude_budget();
   try {
@@ -148,7 +150,8 @@ TEST(FlightPlan, TooShortRouteIsAClearError) {
   } catch (const std::invalid_argument& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("too short"), std::string::npos) << what;
-    EXPECT_NE(what.find("5.00 mi"), std::string::npos) << what;
+    EXPECT_NE(what.find("1.50 mi"), std::string::npos) << what;
+    EXPECT_NE(what.find("1.86 mi"), std::string::npos) << what;
     EXPECT_NE(what.find("9.58 mi"), std::string::npos) << what;
   }
 }

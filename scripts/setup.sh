@@ -13,6 +13,7 @@ packages=(
   libcli11-dev
   libsqlite3-dev sqlite3
   libeccodes-dev
+  python3-matplotlib python3-numpy
 )
 
 missing=()

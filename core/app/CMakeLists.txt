@@ -1,8 +1,14 @@
 # The `vertisim` command line and the run pipeline behind it.
-add_library(vertisim_app STATIC commands.cpp compare_command.cpp flight_commands.cpp plan_commands.cpp progress.cpp scenario_run.cpp)
+add_library(vertisim_app STATIC commands.cpp compare_command.cpp flight_commands.cpp plan_commands.cpp process_pool.cpp progress.cpp scenario_run.cpp study_command.cpp)
 target_include_directories(vertisim_app PUBLIC ${PROJECT_SOURCE_DIR}/core)
-target_link_libraries(vertisim_app PUBLIC vertisim_config vertisim_plugin vertisim_network vertisim_planning vertisim_flight vertisim_geo vertisim_kernel
+target_link_libraries(vertisim_app PUBLIC vertisim_study vertisim_config vertisim_plugin vertisim_network vertisim_planning vertisim_flight vertisim_geo vertisim_kernel
   spdlog::spdlog)
+
+# The study finds its Python modules (figures, report) in the source tree when run from the
+# build tree, and in <prefix>/share/vertisim when installed.
+target_compile_definitions(vertisim_app PRIVATE VERTISIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+install(FILES ${PROJECT_SOURCE_DIR}/python/vertisim_figures.py ${PROJECT_SOURCE_DIR}/python/vertisim_report.py
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/vertisim)
 
 add_executable(vertisim main.cpp)
 target_link_libraries(vertisim PRIVATE vertisim_app CLI11::CLI11)

@@ -106,3 +106,20 @@ int compare_command(const GlobalOptions& global, const ScenarioOptions& scenario
                     const CompareOptions& options);
 
 }  // namespace vertisim::app
+
+namespace vertisim::app {
+
+struct StudyOptions {
+  std::filesystem::path file;          // the study YAML
+  std::vector<std::string> overrides;  // --set key.path=value, on the study file
+  bool figures_only = false;           // redraw the figures (and report) of an existing study
+  bool no_figures = false;             // skip the figures
+};
+
+// Runs the study of `options.file` (docs/study.md): flight tables (cached), day clustering, one
+// fleet plan per (distance, cluster) in planner processes, validation and cross-evaluation runs,
+// then study.sqlite, csv/, report.md and figures/ in the study's output folder. Resumable: a
+// rerun reuses cached flight tables and solved plans. Returns 130 when interrupted (Ctrl-C).
+int study_command(const GlobalOptions& global, const StudyOptions& options);
+
+}  // namespace vertisim::app

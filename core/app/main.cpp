@@ -135,6 +135,18 @@ int main(int argc, char** argv) {
   compare->add_flag("--variant-outputs", compare_options.variant_outputs,
                     "Also write each variant's outputs to <outputs.dir>/compare/<variant>/");
 
+  CLI::App* study =
+      cli.add_subcommand("study",
+                         "The wind-resilience study: flight tables, day clusters, a fleet plan per "
+                         "(distance, cluster), validation runs, database, figures and report");
+  StudyOptions study_options;
+  study->add_option("study", study_options.file, "Study YAML file")->required();
+  study->add_option("--set", study_options.overrides,
+                    "Override a study value: key.path=value (repeatable)");
+  study->add_flag("--figures-only", study_options.figures_only,
+                  "Redraw the figures and the report of the study folder and stop");
+  study->add_flag("--no-figures", study_options.no_figures, "Do not draw the figures");
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -160,6 +172,7 @@ int main(int argc, char** argv) {
     if (*table) return flight_table_command(global, scenario, table_options);
     if (*plan_inputs) return plan_inputs_command(global, scenario, plan_options);
     if (*plan) return plan_command(global, scenario, plan_options);
+    if (*study) return study_command(global, study_options);
     if (*compare) {
       for (const auto& text : variant_texts)
         compare_options.variants.push_back(parse_variant(text));

@@ -39,6 +39,23 @@ config::Scenario load_with(const ScenarioOptions& scenario_options, const PlanOp
   return load(so);
 }
 
+std::string json_string(const std::string& text) {
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      out += buf;
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
 void publish(const fs::path& file, const std::function<void(std::ostream&)>& body) {
   sdk::AtomicFile out(file);
   body(out.stream());
@@ -139,7 +156,8 @@ int plan_command(const GlobalOptions& global, const ScenarioOptions& scenario_op
       << ",\n  \"relative_gap\": " << plan.relative_gap << ",\n  \"solve_s\": " << plan.solve_s
       << ",\n  \"rows\": " << plan.rows << ",\n  \"columns\": " << plan.columns
       << ",\n  \"integer_columns\": " << plan.integer_columns << ",\n  \"steps\": " << in.steps
-      << ",\n  \"step_s\": " << in.step_s << ",\n  \"soc_levels\": " << in.soc_levels << "\n}\n";
+      << ",\n  \"step_s\": " << in.step_s << ",\n  \"soc_levels\": " << in.soc_levels
+      << ",\n  \"message\": " << json_string(plan.message) << "\n}\n";
   });
   std::printf("schedules in %s\n", dir.string().c_str());
   return solved ? 0 : 1;

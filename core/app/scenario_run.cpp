@@ -176,8 +176,16 @@ ScenarioPlugins load_plugins(const plugin::PluginCatalog& catalog, const config:
   return p;
 }
 
+void reload_dispatch(const plugin::PluginCatalog& catalog, const config::Scenario& scenario,
+                     ScenarioPlugins& plugins) {
+  plugins.dispatch.reset();
+  plugins.dispatch = create<sdk::DispatchPolicy>(catalog, scenario, scenario.info(),
+                                                 scenario.dispatch, plugins.loggers);
+}
+
 sdk::PlanningInputs planning_inputs(const config::Scenario& scenario, ScenarioPlugins& plugins,
-                                    const std::vector<sdk::PassengerRequest>& passengers) {
+                                    const std::vector<sdk::PassengerRequest>& passengers,
+                                    const planning::FlightFn& flights_given) {
   planning::PlanningGrid grid;
   grid.step_s = scenario.planning.step_s;
   const double steps = scenario.horizon_s / grid.step_s;
@@ -201,12 +209,14 @@ sdk::PlanningInputs planning_inputs(const config::Scenario& scenario, ScenarioPl
   std::vector<int> demand = network::aggregate_flight_demand(
       passengers, static_cast<int>(scenario.network.vertiports.size()), grid.steps, grid.step_s,
       spec.seats, scenario.planning.max_wait_s);
-  network::EngineFlights engine(scenario.network, read_profile(scenario.flight_profile),
-                                *plugins.wind, *plugins.aircraft,
-                                plugins.wind.name() + " or " + plugins.aircraft.name());
-  auto flights = [&](int o, int d, int seats, double departure_s) {
-    return engine.leg(o, d, seats, departure_s).estimate();
-  };
+  std::optional<network::EngineFlights> engine;
+  if (!flights_given)
+    engine.emplace(scenario.network, read_profile(scenario.flight_profile), *plugins.wind,
+                   *plugins.aircraft, plugins.wind.name() + " or " + plugins.aircraft.name());
+  const planning::FlightFn flights =
+      flights_given ? flights_given : [&](int o, int d, int seats, double departure_s) {
+        return engine->leg(o, d, seats, departure_s).estimate();
+      };
   return plugins.charger.call("time_to_charge_s", [&](const sdk::ChargerModel& charger) {
     return planning::build_planning_inputs(grid, scenario.network, spec, flights, charger,
                                            std::move(demand));
@@ -272,13 +282,18 @@ RunReport run_scenario(const config::Scenario& scenario, ScenarioPlugins& plugin
   apply_layouts(scenario, inputs);
   inputs.airspace.enabled = scenario.airspace.separation;
   inputs.airspace.capacity = scenario.airspace.waypoint_capacity;
-  inputs.passengers = generate_passengers(scenario, plugins);
+  inputs.passengers =
+      options.passengers ? *options.passengers : generate_passengers(scenario, plugins);
   report.passengers = inputs.passengers.size();
+  const sdk::WindModel& wind = options.wind ? *options.wind : *plugins.wind;
   if (plugins.dispatch.call("needs_plan",
                             [](const sdk::DispatchPolicy& d) { return d.needs_plan(); })) {
     // The plan sizes and places the fleet: its state at step 0, each aircraft at its level.
-    auto plan = std::make_shared<const sdk::RunPlan>(
-        obtain_plan(scenario, plugins, planning_inputs(scenario, plugins, inputs.passengers)));
+    auto plan =
+        options.plan
+            ? options.plan
+            : std::make_shared<const sdk::RunPlan>(obtain_plan(
+                  scenario, plugins, planning_inputs(scenario, plugins, inputs.passengers)));
     inputs.fleet.aircraft.emplace();
     for (const sdk::StartingAircraft& a : sdk::fleet_at_start(*plan))
       inputs.fleet.aircraft->push_back({a.vertiport, plan->inputs.soc_of_level(a.soc_level)});
@@ -306,7 +321,7 @@ RunReport run_scenario(const config::Scenario& scenario, ScenarioPlugins& plugin
   SinkFanOut fan_out(plugins.outputs);
   try {
     const flight::ProfileSpec profile = read_profile(scenario.flight_profile);
-    network::EngineFlights flights(scenario.network, profile, *plugins.wind, *plugins.aircraft,
+    network::EngineFlights flights(scenario.network, profile, wind, *plugins.aircraft,
                                    plugins.wind.name() + " or " + plugins.aircraft.name());
     inputs.airspace.waypoint_spacing_m = profile.waypoint_spacing_m;
     network::DaySimulation day(std::move(inputs), *plugins.dispatch, plugins.dispatch.name(),

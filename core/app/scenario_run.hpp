@@ -13,6 +13,7 @@
 #include "config/scenario.hpp"
 #include "flight/flight_profile.hpp"
 #include "network/day_simulation.hpp"
+#include "planning/planning_inputs.hpp"
 #include "plugin/catalog.hpp"
 #include "vertisim/sdk/sdk.hpp"
 
@@ -67,10 +68,17 @@ void apply_layouts(const config::Scenario& scenario, network::DayInputs& inputs)
 std::vector<sdk::PassengerRequest> generate_passengers(const config::Scenario& scenario,
                                                        ScenarioPlugins& plugins);
 
+// A fresh instance of the scenario's dispatch policy in `plugins` (a policy keeps the state of
+// the day it flew; each run needs its own).
+void reload_dispatch(const plugin::PluginCatalog& catalog, const config::Scenario& scenario,
+                     ScenarioPlugins& plugins);
+
 // The fleet planner's inputs for the scenario's `planning` grid and the given passengers (f from
 // the flight-demand aggregation, τ and κ from the flight engine, γ from the charger plugin).
+// `flights`, when given, replaces the flight engine (the study plans on cluster centroids).
 sdk::PlanningInputs planning_inputs(const config::Scenario& scenario, ScenarioPlugins& plugins,
-                                    const std::vector<sdk::PassengerRequest>& passengers);
+                                    const std::vector<sdk::PassengerRequest>& passengers,
+                                    const planning::FlightFn& flights = {});
 
 // The plan a plan-driven run flies: read from `planning.plan` (checked against `inputs`) or
 // solved by the planner plugin. Throws when the planner finds no schedule.
@@ -80,6 +88,11 @@ sdk::RunPlan obtain_plan(const config::Scenario& scenario, ScenarioPlugins& plug
 struct RunOptions {
   std::optional<std::filesystem::path> output_dir;  // overrides outputs.dir
   bool write_outputs = true;
+  // Given by callers that run one scenario many times (the study's validation runs); each must
+  // outlive the run.
+  const sdk::WindModel* wind = nullptr;                            // instead of plugins.wind
+  const std::vector<sdk::PassengerRequest>* passengers = nullptr;  // instead of the demand plugin
+  std::shared_ptr<const sdk::RunPlan> plan;  // the plan to fly, instead of obtain_plan()
 };
 
 struct RunReport {

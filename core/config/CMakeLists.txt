@@ -1,6 +1,7 @@
 # Scenario loading: YAML -> sdk::ParamNode tree -> validated Scenario (plain structs), plus the
 # `--set key.path=value` overrides (UTC times are parsed by the SDK, vertisim/sdk/utc_time.hpp).
 add_library(vertisim_config STATIC
+  content_hash.cpp
   overrides.cpp
   scenario.cpp
   yaml_tree.cpp)

@@ -480,8 +480,10 @@ Scenario load_scenario(const fs::path& file, const std::vector<std::string>& ove
   return s;
 }
 
-Scenario parse_scenario(sdk::ParamNode document, const std::string& file_label) {
-  return parse(std::move(document), file_label, fs::current_path());
+Scenario parse_scenario(sdk::ParamNode document, const std::string& file_label,
+                        const std::filesystem::path& base_folder) {
+  return parse(std::move(document), file_label,
+               base_folder.empty() ? fs::current_path() : base_folder);
 }
 
 }  // namespace vertisim::config

@@ -161,7 +161,9 @@ Scenario load_scenario(const std::filesystem::path& file,
                        const std::vector<std::string>& overrides = {});
 
 // Validates a tree (after overrides). `file_label` names the source in errors about the document
-// as a whole; relative plugin paths are resolved against the working directory.
-Scenario parse_scenario(sdk::ParamNode document, const std::string& file_label);
+// as a whole; relative plugin paths are resolved against `base_folder` (empty: the working
+// directory).
+Scenario parse_scenario(sdk::ParamNode document, const std::string& file_label,
+                        const std::filesystem::path& base_folder = {});
 
 }  // namespace vertisim::config

@@ -15,3 +15,8 @@ add_test(NAME external_plugin_build
     -DCLI=$<TARGET_FILE:vertisim>
     -P ${CMAKE_CURRENT_SOURCE_DIR}/external_plugin_test.cmake)
 set_tests_properties(external_plugin_build PROPERTIES TIMEOUT 600)
+
+# The child-process pool of `vertisim study` (and sweeps): limits, outcomes, interruption.
+add_executable(process_pool_test process_pool_test.cpp)
+target_link_libraries(process_pool_test PRIVATE vertisim_app GTest::gtest_main)
+gtest_discover_tests(process_pool_test TEST_PREFIX "process_pool." DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,729 @@
+#!/usr/bin/python3
+"""Figures of a `vertisim study`: reads STUDY_DIR/study.sqlite, writes STUDY_DIR/figures/.
+
+    /usr/bin/python3 python/vertisim_figures.py STUDY_DIR [--only NAME ...] [--formats png,svg]
+
+or, from Python, ``vertisim_figures.draw_all(study_dir)`` (returns the paths written).
+
+Every figure is written as PNG (150 dpi) and SVG, atomically (``NAME.tmp.EXT`` then
+os.replace), and byte-identical for the same database; one line per file on stdout. Figures
+are drawn by up to one process per core (--jobs N). A figure whose data is empty is drawn
+with a "no data" note. A missing or invalid database, or a missing table or column (READS
+lists the columns each figure reads; all are checked before anything is drawn), is an error:
+one line `vertisim_figures: error: ...` on stderr, exit status 2.
+
+Figures (file stem: content -- tables read):
+
+  demand             flight demand per planning step, both directions, vs hour of day
+                     -- demand, study
+  energy_clusters    focus distance: energy (kWh) vs departure hour, A->B and B->A; every
+                     day as a thin line in its cluster's colour, centroids thick
+                     -- study, distances, days, flights (focus distance only), centroids, clusters
+  duration_clusters  the same for flight duration (min) -- same tables
+  energy_by_cluster  mean energy per cluster and distance with standard-deviation bars,
+                     A->B and B->A -- clusters, study
+  charging_time      mean total charging time per plan (h) at A and at B per distance, over
+                     the plans that have a fleet, min-max bars -- plans, study
+  fleet_heatmap      fleet per distance x cluster (status marked), plus the resilient fleet
+                     -- plans, resilient_fleet, study
+  elbow              explained variation (%) vs number of clusters, one line per distance
+                     -- elbow, study
+  spill_matrix       per distance: spill share of the plan of cluster i flown on the medoid
+                     day of cluster j -- cross
+
+Cluster c has the colour tab10[c mod 10] in every figure.
+"""
+
+import argparse
+import concurrent.futures
+import math
+import multiprocessing
+import os
+import pathlib
+import sqlite3
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib import colors as mcolors  # noqa: E402
+from matplotlib import patheffects  # noqa: E402
+from matplotlib.collections import LineCollection  # noqa: E402
+from matplotlib.patches import Rectangle  # noqa: E402
+
+DPI = 150
+FORMATS = ("png", "svg")
+SAVE_METADATA = {"png": {"Software": None}, "svg": {"Date": None, "Creator": None}}
+EXPLAINED_THRESHOLD = 70.0  # % (the elbow figure's dashed line)
+
+STYLE = {  # in effect while a figure is made and saved (the caller's rcParams are untouched)
+    "svg.hashsalt": "vertisim",
+    "font.size": 9,
+    "axes.titlesize": 10,
+    "axes.labelsize": 9,
+    "legend.fontsize": 8,
+    "axes.grid": True,
+    "grid.alpha": 0.3,
+    "grid.linewidth": 0.5,
+    "hatch.linewidth": 0.6,
+}
+
+
+class FiguresError(Exception):
+    """The database cannot be read: missing file, not SQLite, missing table or column."""
+
+
+# ----------------------------------------------------------------------------------------
+# Helpers
+
+
+CLUSTER_COLORS = matplotlib.colormaps["tab10"].colors
+
+
+def cluster_color(cluster):
+    return CLUSTER_COLORS[int(cluster) % len(CLUSTER_COLORS)]
+
+
+def no_data(ax, what="no data", clear_y=True):
+    """Marks an empty panel (clear_y=False keeps the y ticks a sharing panel still uses)."""
+    ax.text(0.5, 0.5, what, transform=ax.transAxes, ha="center", va="center",
+            fontsize=11, color="0.4", style="italic")
+    ax.set_xticks([])
+    if clear_y:
+        ax.set_yticks([])
+    ax.grid(False)
+
+
+def nan_floats(values):
+    """A float array from a sequence that may hold None (NULL) -> NaN."""
+    return np.array([np.nan if v is None else v for v in values], dtype=float)
+
+
+def fmt_mi(d):
+    return f"{d:g} mi"
+
+
+def text_color_on(rgba):
+    r, g, b = rgba[:3]
+    return "black" if 0.299 * r + 0.587 * g + 0.114 * b > 0.55 else "white"
+
+
+class Study:
+    """The open database and the `study` key/value table."""
+
+    def __init__(self, study_dir):
+        self.dir = os.fspath(study_dir)
+        path = os.path.join(self.dir, "study.sqlite")
+        if not os.path.isfile(path):
+            raise FiguresError(f"no database {path}")
+        try:
+            self.db = sqlite3.connect(pathlib.Path(path).resolve().as_uri() + "?mode=ro", uri=True)
+            rows = self.db.execute("SELECT name FROM sqlite_master WHERE type = 'table'")
+            self.tables = {r[0] for r in rows}
+        except sqlite3.Error as e:
+            raise FiguresError(f"{path}: not a readable SQLite database ({e})") from None
+        self.path = path
+        self.require({"study": ("key", "value")})
+        self.keys = dict(self.db.execute("SELECT key, value FROM study"))
+
+    def require(self, reads):
+        """Checks that every table of {table: columns} exists and has those columns."""
+        missing = sorted(t for t in reads if t not in self.tables)
+        if missing:
+            raise FiguresError(f"{self.path}: missing table{'s' if len(missing) > 1 else ''} "
+                               f"{', '.join(missing)}")
+        for table, columns in sorted(reads.items()):
+            have = {r[1] for r in self.db.execute(f'PRAGMA table_info("{table}")')}
+            lacking = sorted(c for c in columns if c not in have)
+            if lacking:
+                raise FiguresError(f"{self.path}: table {table} has no column "
+                                   f"{', '.join(lacking)}")
+
+    def q(self, sql, *args):
+        return self.db.execute(sql, args).fetchall()
+
+    def key(self, name, default=None):
+        return self.keys.get(name, default)
+
+    def float_key(self, name, default=None):
+        try:
+            return float(self.keys[name])
+        except (KeyError, TypeError, ValueError):
+            return default
+
+    def code(self, which):  # 'origin' / 'destination' -> 'A' / 'B'
+        return self.key(which, "A" if which == "origin" else "B")
+
+    def label(self, which):  # 'A (Monterey)'
+        code, name = self.code(which), self.key(which + "_name")
+        return f"{code} ({name})" if name and name != code else code
+
+    def direction_title(self, direction):
+        a, b = self.code("origin"), self.code("destination")
+        if direction == "BA":
+            a, b = b, a
+        an = self.key("origin_name") if direction == "AB" else self.key("destination_name")
+        bn = self.key("destination_name") if direction == "AB" else self.key("origin_name")
+        names = f" ({an} → {bn})" if an and bn else ""
+        return f"{a} → {b}{names}"
+
+    def close(self):
+        self.db.close()
+
+
+def save(fig, study, stem, formats):
+    """Writes figures/STEM.EXT for each format atomically; returns the paths."""
+    out_dir = os.path.join(study.dir, "figures")
+    os.makedirs(out_dir, exist_ok=True)
+    written = []
+    # The layout, once (savefig would run it again for every format), then no layout engine
+    # at all: with "none", savefig would still make a layout pass.
+    if fig.get_layout_engine() is not None:
+        fig.draw_without_rendering()
+        fig.set_layout_engine(None)
+    for ext in formats:
+        final = os.path.join(out_dir, f"{stem}.{ext}")
+        tmp = os.path.join(out_dir, f"{stem}.tmp.{ext}")
+        try:
+            fig.savefig(tmp, format=ext, dpi=DPI, metadata=SAVE_METADATA[ext])
+            os.replace(tmp, final)
+        finally:
+            if os.path.exists(tmp):
+                os.remove(tmp)
+        written.append(final)
+    plt.close(fig)
+    return written
+
+
+# ----------------------------------------------------------------------------------------
+# Figures: each takes the Study and returns a matplotlib Figure.
+
+
+def fig_demand(s):
+    """Flight demand per planning step, both directions, vs hour of day."""
+    rows = s.q("SELECT origin, destination, start_s, flights FROM demand "
+               "ORDER BY origin, destination, start_s")
+    fig, ax = plt.subplots(figsize=(7, 3.2), layout="constrained")
+    if not rows:
+        no_data(ax)
+        ax.set_title("Flight demand per planning step")
+        return fig
+    step_s = s.float_key("step_s")
+    series = {}
+    for o, d, start, n in rows:
+        series.setdefault((o, d), ([], []))
+        series[(o, d)][0].append(start)
+        series[(o, d)][1].append(n or 0)
+    a = s.code("origin")
+    order = sorted(series, key=lambda od: (od[0] != a, od))
+    day0 = math.floor(min(r[2] for r in rows) / 86400.0) * 86400.0  # 0 unless absolute times
+    for i, od in enumerate(order):
+        start, n = np.array(series[od][0], float) - day0, np.array(series[od][1], float)
+        step = step_s or (np.min(np.diff(start)) if len(start) > 1 else 3600.0)
+        x = np.append(start, start[-1] + step) / 3600.0
+        y = np.append(n, n[-1])
+        direction = "AB" if od == (s.code("origin"), s.code("destination")) else (
+            "BA" if od == (s.code("destination"), s.code("origin")) else None)
+        name = s.direction_title(direction) if direction else f"{od[0]} → {od[1]}"
+        ax.step(x, y, where="post", lw=1.2, color=("C0", "C3", "C2", "C4")[i % 4],
+                label=f"{name}: {int(n.sum())} flights")
+    ax.set_xlim(0, 24)
+    ax.set_xticks(range(0, 25, 3))
+    ax.set_xlabel("time of day (h)")
+    step_txt = f"{step_s / 60:g}-min" if step_s else "planning"
+    ax.set_ylabel(f"flights per {step_txt} step")
+    ax.set_ylim(0, 1.3 * max(max(r[3] or 0 for r in rows), 1))
+    ax.set_title("Flight demand per planning step")
+    ax.legend(loc="upper left")
+    return fig
+
+
+def focus_distance(s):
+    dists = [r[0] for r in s.q("SELECT distance_mi FROM distances ORDER BY distance_mi")]
+    if not dists:
+        return None
+    focus = s.float_key("focus_distance_mi")
+    if focus is None:
+        return dists[len(dists) // 2]
+    return min(dists, key=lambda d: (abs(d - focus), d))
+
+
+def fig_clusters(s, column, to_unit, ylabel, what):
+    """Member days (thin) and centroids (thick) per cluster vs hour, A->B and B->A."""
+    dist = focus_distance(s)
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4), sharey=True, layout="constrained")
+    title = f"{what} by departure hour" + (f", {fmt_mi(dist)}" if dist is not None else "")
+    fig.suptitle(title)
+    lo, hi = (dist - 1e-6, dist + 1e-6) if dist is not None else (0, -1)
+    day_cluster = dict(s.q("SELECT day, cluster FROM days WHERE distance_mi BETWEEN ? AND ?",
+                           lo, hi))
+    shares = dict(s.q("SELECT cluster, share FROM clusters WHERE distance_mi BETWEEN ? AND ?",
+                      lo, hi))
+    pct = 1.0 if shares and max(v or 0 for v in shares.values()) > 1.0 + 1e-9 else 100.0
+    flights = s.q(f"SELECT direction, day, hour, {column} FROM flights "
+                  "WHERE distance_mi BETWEEN ? AND ?", lo, hi)
+    cents = s.q(f"SELECT direction, cluster, hour, {column} FROM centroids "
+                "WHERE distance_mi BETWEEN ? AND ? ORDER BY cluster, hour", lo, hi)
+    days = sorted(day_cluster)
+    day_index = {d: i for i, d in enumerate(days)}
+    hours = 24
+    if flights:
+        hours = max(24, max(int(f[2]) for f in flights) + 1)
+    members = {"AB": np.full((len(days), hours), np.nan), "BA": np.full((len(days), hours), np.nan)}
+    for direction, day, hour, value in flights:
+        i = day_index.get(day)
+        if i is not None and direction in members and value is not None:
+            members[direction][i, int(hour)] = value * to_unit
+    labels = np.array([day_cluster[d] for d in days])
+    clusters = sorted(set(day_cluster.values()) | {c[1] for c in cents})
+    hx = np.arange(hours)
+    handles, empty = {}, []
+    for ax, direction in zip(axes, ("AB", "BA")):
+        ax.set_title(s.direction_title(direction))
+        drawn = False
+        for c in clusters:
+            mask = labels == c
+            n = int(mask.sum())
+            if n:
+                ys = members[direction][mask]
+                segs = np.stack([np.broadcast_to(hx, ys.shape), ys], axis=-1)
+                alpha = min(0.35, max(0.05, 8.0 / n))
+                ax.add_collection(LineCollection(segs, colors=[cluster_color(c)], lw=0.4,
+                                                 alpha=alpha, zorder=1))
+                drawn = drawn or bool(np.isfinite(ys).any())
+            pts = [(h, v) for dr, cc, h, v in cents
+                   if dr == direction and cc == c and v is not None]
+            if pts:
+                h, v = zip(*pts)
+                share = shares.get(c)
+                lab = f"cluster {c}" + (f" ({share * pct:.1f} %)" if share is not None else "")
+                (line,) = ax.plot(h, np.array(v) * to_unit, color=cluster_color(c), lw=2.2,
+                                  zorder=3, label=lab,
+                                  path_effects=[patheffects.withStroke(linewidth=3.4,
+                                                                       foreground="white")])
+                handles.setdefault(c, line)
+                drawn = True
+        if not drawn:
+            empty.append(ax)
+            continue
+        ax.set_xlim(0, hours - 1)
+        ax.set_xticks(range(0, hours, 3))
+        ax.set_xlabel("departure hour (UTC)")
+        ax.autoscale_view(scalex=False)
+    for ax in empty:  # the panels share y: keep its ticks while the other panel has data
+        no_data(ax, clear_y=len(empty) == len(axes))
+    axes[0].set_ylabel(ylabel)
+    if handles:
+        axes[1].legend([handles[c] for c in sorted(handles)],
+                       [handles[c].get_label() for c in sorted(handles)],
+                       loc="upper left", bbox_to_anchor=(1.02, 1.0), title="centroid")
+    return fig
+
+
+def fig_energy_clusters(s):
+    return fig_clusters(s, "energy_kwh", 1.0, "flight energy (kWh)", "Flight energy")
+
+
+def fig_duration_clusters(s):
+    return fig_clusters(s, "duration_s", 1.0 / 60.0, "flight duration (min)", "Flight duration")
+
+
+def cluster_offsets(distances, clusters):
+    """x offsets (mi) that spread the clusters around each distance."""
+    spacing = np.min(np.diff(distances)) if len(distances) > 1 else 10.0
+    width = 0.6 * spacing
+    k = len(clusters)
+    return {c: (i - (k - 1) / 2.0) * width / max(k, 1) for i, c in enumerate(clusters)}
+
+
+def fig_energy_by_cluster(s):
+    """Mean energy per cluster with SD error bars vs distance, A->B and B->A."""
+    rows = s.q("SELECT distance_mi, cluster, mean_energy_ab_kwh, sd_energy_ab_kwh, "
+               "mean_energy_ba_kwh, sd_energy_ba_kwh FROM clusters ORDER BY distance_mi, cluster")
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4), sharey=True, layout="constrained")
+    fig.suptitle("Mean flight energy by wind cluster (± 1 SD over member days × hours)")
+    distances = sorted({r[0] for r in rows})
+    clusters = sorted({r[1] for r in rows})
+    offsets = cluster_offsets(distances, clusters)
+    for ax, direction, (mi, si) in zip(axes, ("AB", "BA"), ((2, 3), (4, 5))):
+        ax.set_title(s.direction_title(direction))
+        if not rows:
+            no_data(ax)
+            continue
+        for c in clusters:
+            sel = [r for r in rows if r[1] == c]
+            x = np.array([r[0] + offsets[c] for r in sel])
+            ax.errorbar(x, nan_floats([r[mi] for r in sel]), yerr=nan_floats([r[si] for r in sel]),
+                        fmt="o", ms=3.5, lw=0.9, capsize=2, color=cluster_color(c),
+                        label=f"cluster {c}")
+        ax.set_xlabel("distance (mi)")
+        ax.set_xticks(distances)
+        ax.tick_params(axis="x", labelrotation=90 if len(distances) > 16 else 0)
+    axes[0].set_ylabel("flight energy (kWh)")
+    if rows:
+        axes[1].legend(loc="upper left", bbox_to_anchor=(1.02, 1.0))
+    return fig
+
+
+def fig_charging_time(s):
+    """Mean total charging time per plan at A and at B vs distance, min-max bars."""
+    rows = s.q("SELECT distance_mi, AVG(charge_time_origin_s), MIN(charge_time_origin_s), "
+               "MAX(charge_time_origin_s), AVG(charge_time_destination_s), "
+               "MIN(charge_time_destination_s), MAX(charge_time_destination_s), COUNT(*) "
+               "FROM plans WHERE fleet IS NOT NULL GROUP BY distance_mi ORDER BY distance_mi")
+    fig, ax = plt.subplots(figsize=(7, 3.6), layout="constrained")
+    ax.set_title("Total charging time per planned day (mean over the plans with a fleet)")
+    if not rows:
+        no_data(ax)
+        return fig
+    d = np.array([r[0] for r in rows], float)
+    off = 0.12 * (np.min(np.diff(d)) if len(d) > 1 else 10.0)
+    for (mean_i, lo_i, hi_i), which, color, marker, sign in (
+            ((1, 2, 3), "origin", "C0", "o", -1), ((4, 5, 6), "destination", "C3", "s", 1)):
+        mean = nan_floats([r[mean_i] for r in rows]) / 3600.0
+        lo = nan_floats([r[lo_i] for r in rows]) / 3600.0
+        hi = nan_floats([r[hi_i] for r in rows]) / 3600.0
+        ax.errorbar(d + sign * off, mean, yerr=[mean - lo, hi - mean], fmt=marker + "-", ms=4,
+                    lw=1.1, capsize=2.5, color=color, label=f"at {s.label(which)}")
+    ax.set_xlabel("distance (mi)")
+    ax.set_ylabel("charging time (h)")
+    ax.set_xticks(d)
+    ax.set_ylim(bottom=0)
+    ax.legend(loc="upper left", title="mean, min–max over clusters")
+    return fig
+
+
+def fig_fleet_heatmap(s):
+    """Fleet per distance x cluster (colour and number) plus the resilient fleet."""
+    plans = s.q("SELECT distance_mi, cluster, status, fleet FROM plans "
+                "ORDER BY distance_mi, cluster")
+    res = {r[0]: r[1:] for r in s.q("SELECT distance_mi, fleet, plan_cluster, share, sample_days "
+                                    "FROM resilient_fleet ORDER BY distance_mi")}
+    distances = sorted({p[0] for p in plans} | set(res))
+    clusters = sorted({p[1] for p in plans})
+    nrow, ncol = len(distances), len(clusters)
+    fig, ax = plt.subplots(figsize=(max(2.2 + 0.8 * (ncol + 1), 6.0), 1.6 + 0.42 * max(nrow, 2)),
+                           layout="constrained")
+    ax.set_title("Fleet size per distance and wind-cluster plan")
+    if not distances:
+        no_data(ax)
+        return fig
+    ri = {d: i for i, d in enumerate(distances)}
+    ci = {c: j for j, c in enumerate(clusters)}
+    res_col = ncol + 0.25  # x of the resilient column (a gap before it)
+    grid = np.full((nrow, ncol), np.nan)
+    cell = {}
+    for d, c, status, fleet in plans:
+        cell[(ri[d], ci[c])] = (status, fleet)
+        if fleet is not None:
+            grid[ri[d], ci[c]] = fleet
+    res_vals = [v[0] for v in res.values() if v[0] is not None]
+    all_vals = np.concatenate([grid[~np.isnan(grid)], np.array(res_vals, float)])
+    vmin, vmax = (all_vals.min(), all_vals.max()) if all_vals.size else (0.0, 1.0)
+    norm = mcolors.Normalize(vmin, vmax if vmax > vmin else vmin + 1)
+    cmap = matplotlib.colormaps["YlGnBu"]
+
+    def paint(x, y, value, face=None, hatch=None, edge="white", ls="-"):
+        fc = face if face is not None else cmap(norm(value))
+        ax.add_patch(Rectangle((x - 0.5, y - 0.5), 1, 1, facecolor=fc, edgecolor=edge, lw=1.0,
+                               ls=ls, hatch=hatch, zorder=1))
+        return fc
+
+    def write(x, y, main, sub=None, fc=(1, 1, 1, 1)):
+        tc = text_color_on(mcolors.to_rgba(fc))
+        ax.text(x, y - (0.1 if sub else 0), main, ha="center", va="center", fontsize=9,
+                fontweight="bold", color=tc, zorder=3, in_layout=False)
+        if sub:  # the y axis points down
+            ax.text(x, y + 0.28, sub, ha="center", va="center", fontsize=5.5, color=tc, zorder=3,
+                    in_layout=False)
+
+    for i in range(nrow):
+        for j in range(ncol):
+            status, fleet = cell.get((i, j), (None, None))
+            if status is None:
+                write(j, i, "–", fc=paint(j, i, None, face="white"))
+            elif status == "infeasible":
+                fc = paint(j, i, None, face="0.93", hatch="xx", edge="0.6")
+                ax.text(j, i, "infeasible", ha="center", va="center", fontsize=6, zorder=3,
+                        in_layout=False,
+                        bbox=dict(boxstyle="round,pad=0.15", fc="white", ec="none", alpha=0.9))
+            elif fleet is None:  # time_limit or failed without a plan
+                face = "0.55" if status == "failed" else "0.8"
+                write(j, i, "?" if status == "time_limit" else "!",
+                      status.replace("_", " "), fc=paint(j, i, None, face=face, hatch="..",
+                                                          edge="0.4"))
+            else:
+                special = status in ("time_limit", "failed")
+                fc = paint(j, i, fleet, edge="0.15" if special else "white",
+                           ls="--" if special else "-")
+                sub = {"time_limit": "time limit", "failed": "failed",
+                       "feasible": "feasible"}.get(status)
+                write(j, i, f"{fleet}", sub, fc=fc)
+    shares = {v[2] for v in res.values() if v[2] is not None}
+    for d, (fleet, plan_cluster, share, sample_days) in res.items():
+        i = ri[d]
+        if fleet is None:
+            fc = paint(res_col, i, None, face="0.93", hatch="//", edge="0.6")
+            write(res_col, i, "none", fc=fc)
+        else:
+            sub = f"plan {plan_cluster}" if plan_cluster is not None else None
+            if len(shares) > 1 and share is not None:
+                sub = (sub + ", " if sub else "") + f"{share * 100:.0f} %"
+            write(res_col, i, f"{fleet}", sub, fc=paint(res_col, i, fleet))
+    ax.set_xlim(-0.5, res_col + 0.5)
+    ax.set_ylim(nrow - 0.5, -0.5)
+    ax.set_xticks(list(range(ncol)) + [res_col])
+    ax.set_xticklabels([str(c) for c in clusters] + ["resilient"])
+    for lab, c in zip(ax.get_xticklabels(), clusters):
+        lab.set_color(cluster_color(c))
+        lab.set_fontweight("bold")
+    ax.set_yticks(range(nrow))
+    ax.set_yticklabels([fmt_mi(d) for d in distances])
+    ax.set_xlabel("plan of wind cluster")
+    ax.set_ylabel("distance")
+    ax.grid(False)
+    ax.tick_params(length=0)
+    for spine in ax.spines.values():
+        spine.set_visible(False)
+    if all_vals.size:
+        sm = plt.cm.ScalarMappable(norm=norm, cmap=cmap)
+        fig.colorbar(sm, ax=ax, shrink=0.8, pad=0.02).set_label("fleet (aircraft)")
+    note = ["×: no plan exists (infeasible); dashed: not proven optimal"]
+    if res:
+        share_txt = f"≥ {next(iter(shares)) * 100:.0f} %" if len(shares) == 1 else "the share"
+        samples = {v[3] for v in res.values() if v[3] is not None}
+        days_txt = (f" of {next(iter(samples))} sample days" if len(samples) == 1
+                    else " of the sample days")
+        note.append(f"resilient: smallest fleet with zero spill on {share_txt}{days_txt}")
+    ax.annotate("\n".join(note), xy=(0.0, 0.0), xycoords="axes fraction", xytext=(0, -34),
+                textcoords="offset points", ha="left", va="top", fontsize=6.5, color="0.3")
+    return fig
+
+
+def fig_elbow(s):
+    """Explained variation vs number of clusters, one line per distance."""
+    rows = s.q("SELECT distance_mi, clusters, explained FROM elbow ORDER BY distance_mi, clusters")
+    fig, ax = plt.subplots(figsize=(6.5, 4), layout="constrained")
+    ax.set_title("Elbow: variation explained by k clusters of days")
+    if not rows:
+        no_data(ax)
+        return fig
+    distances = sorted({r[0] for r in rows})
+    norm = mcolors.Normalize(distances[0], max(distances[-1], distances[0] + 1))
+    cmap = matplotlib.colormaps["viridis"]
+    for d in distances:
+        sel = [(k, e) for dd, k, e in rows if dd == d and e is not None]
+        if sel:
+            k, e = zip(*sel)
+            ax.plot(k, np.array(e) * 100.0, "-o", ms=2.5, lw=1.1, color=cmap(norm(d)))
+    ax.axhline(EXPLAINED_THRESHOLD, color="0.25", ls="--", lw=1.0)
+    ax.text(ax.get_xlim()[1], EXPLAINED_THRESHOLD, f"{EXPLAINED_THRESHOLD:g} % ", ha="right",
+            va="bottom", fontsize=8, color="0.25")
+    chosen = s.key("clusters")
+    if chosen and chosen.isdigit():
+        ax.axvline(int(chosen), color="0.5", ls=":", lw=1.0)
+        ax.text(int(chosen), 2, f" k = {chosen} (study)", ha="left", va="bottom", fontsize=8,
+                color="0.35")
+    ks = sorted({r[1] for r in rows})
+    ax.set_xticks(ks)
+    ax.set_xlabel("number of clusters k")
+    ax.set_ylabel("explained variation (%)")
+    ax.set_ylim(0, 100)
+    sm = plt.cm.ScalarMappable(norm=norm, cmap=cmap)
+    fig.colorbar(sm, ax=ax, pad=0.02).set_label("distance (mi)")
+    return fig
+
+
+def fig_spill_matrix(s):
+    """Per distance, spill share of the plan of cluster i flown on the medoid day of j."""
+    rows = s.q("SELECT distance_mi, plan_cluster, day_cluster, SUM(spill), SUM(passengers) "
+               "FROM cross GROUP BY distance_mi, plan_cluster, day_cluster")
+    distances = sorted({r[0] for r in rows})
+    n = max(len(distances), 1)
+    ncols = min(4, n)
+    nrows = math.ceil(n / ncols)
+    # A fixed grid (in inches) rather than a layout engine: 14 panels would cost it seconds.
+    panel, hgap, vgap, left, right, top, bottom = 2.1, 0.35, 0.6, 0.6, 1.0, 0.55, 0.5
+    width = max(left + ncols * panel + (ncols - 1) * hgap + right, 6.5)  # room for the title
+    height = top + nrows * panel + (nrows - 1) * vgap + bottom
+    fig = plt.figure(figsize=(width, height))
+    axes = [[fig.add_axes(((left + j * (panel + hgap)) / width,
+                           (bottom + (nrows - 1 - i) * (panel + vgap)) / height,
+                           panel / width, panel / height)) for j in range(ncols)]
+            for i in range(nrows)]
+    fig.suptitle("Spill share: plan of a cluster flown on the medoid day of each cluster",
+                 y=1.0 - 0.12 / height, va="top")
+    if not rows:
+        no_data(axes[0][0])
+        return fig
+    share_max = max((sp or 0) / p for _, _, _, sp, p in rows if p)
+    norm = mcolors.Normalize(0.0, max(share_max * 100.0, 1.0))
+    cmap = matplotlib.colormaps["Reds"].with_extremes(bad="0.85")
+    for idx, d in enumerate(distances):
+        ax = axes[idx // ncols][idx % ncols]
+        sel = [r for r in rows if r[0] == d]
+        pcs = dcs = sorted({r[1] for r in sel} | {r[2] for r in sel})
+        m = np.full((len(pcs), len(dcs)), np.nan)
+        for _, pc, dc, sp, p in sel:
+            if p:
+                m[pcs.index(pc), dcs.index(dc)] = 100.0 * (sp or 0) / p
+        ax.imshow(np.ma.masked_invalid(m), cmap=cmap, norm=norm, aspect="equal",
+                  interpolation="nearest")
+        if len(pcs) <= 12 and len(dcs) <= 12:
+            fs = 7 if max(len(pcs), len(dcs)) <= 8 else 5.5
+            for i in range(len(pcs)):
+                for j in range(len(dcs)):
+                    if not np.isnan(m[i, j]):
+                        ax.text(j, i, f"{m[i, j]:.0f}", ha="center", va="center", fontsize=fs,
+                                color=text_color_on(cmap(norm(m[i, j]))), in_layout=False)
+        for i in range(len(pcs)):
+            if np.isnan(m[i]).all():
+                ax.text((len(dcs) - 1) / 2.0, i, "no plan", ha="center", va="center",
+                        fontsize=7, color="0.35", style="italic", in_layout=False)
+        ax.set_xticks(range(len(dcs)))
+        ax.set_xticklabels([str(c) for c in dcs], fontsize=7)
+        ax.set_yticks(range(len(pcs)))
+        ax.set_yticklabels([str(c) for c in pcs], fontsize=7)
+        for lab, c in list(zip(ax.get_xticklabels(), dcs)) + list(zip(ax.get_yticklabels(), pcs)):
+            lab.set_color(cluster_color(c))
+        ax.grid(False)
+        ax.tick_params(length=0)
+        ax.set_title(fmt_mi(d))
+        if idx % ncols == 0:
+            ax.set_ylabel("plan of cluster")
+        if idx // ncols == nrows - 1 or idx + ncols >= len(distances):
+            ax.set_xlabel("medoid day of cluster")
+    for idx in range(len(distances), nrows * ncols):
+        axes[idx // ncols][idx % ncols].set_visible(False)
+    sm = plt.cm.ScalarMappable(norm=norm, cmap=cmap)
+    cbar_h = min(nrows * panel, 4.0)
+    cax = fig.add_axes(((width - right + 0.15) / width, (height - top - cbar_h) / height,
+                        0.15 / width, cbar_h / height))
+    cax.grid(False)
+    fig.colorbar(sm, cax=cax).set_label("spill share (% of passengers)")
+    return fig
+
+
+# The columns each figure reads, by table: checked before anything is drawn.
+_CLUSTER_READS = {"distances": "distance_mi", "days": "distance_mi day cluster",
+                  "clusters": "distance_mi cluster share"}
+READS = {
+    "demand": {"demand": "origin destination start_s flights"},
+    "energy_clusters": dict(_CLUSTER_READS,
+                            flights="distance_mi direction day hour energy_kwh",
+                            centroids="distance_mi cluster direction hour energy_kwh"),
+    "duration_clusters": dict(_CLUSTER_READS,
+                              flights="distance_mi direction day hour duration_s",
+                              centroids="distance_mi cluster direction hour duration_s"),
+    "energy_by_cluster": {"clusters": "distance_mi cluster mean_energy_ab_kwh sd_energy_ab_kwh "
+                                      "mean_energy_ba_kwh sd_energy_ba_kwh"},
+    "charging_time": {"plans": "distance_mi fleet charge_time_origin_s "
+                               "charge_time_destination_s"},
+    "fleet_heatmap": {"plans": "distance_mi cluster status fleet",
+                      "resilient_fleet": "distance_mi fleet plan_cluster share sample_days"},
+    "elbow": {"elbow": "distance_mi clusters explained"},
+    "spill_matrix": {"cross": "distance_mi plan_cluster day_cluster passengers spill"},
+}
+
+# Relative drawing time on a full-size study (the order in which processes take them).
+COST = {"spill_matrix": 5, "energy_clusters": 2, "duration_clusters": 2, "fleet_heatmap": 1,
+        "energy_by_cluster": 1, "charging_time": 0.5, "elbow": 0.5, "demand": 0.3}
+
+FIGURES = {
+    "demand": fig_demand,
+    "energy_clusters": fig_energy_clusters,
+    "duration_clusters": fig_duration_clusters,
+    "energy_by_cluster": fig_energy_by_cluster,
+    "charging_time": fig_charging_time,
+    "fleet_heatmap": fig_fleet_heatmap,
+    "elbow": fig_elbow,
+    "spill_matrix": fig_spill_matrix,
+}
+
+
+def draw_one(study_dir, name, formats=FORMATS):
+    """Draws one figure with its own database connection; returns the paths written."""
+    with plt.rc_context(STYLE):
+        study = Study(study_dir)
+        try:
+            fig = FIGURES[name](study)
+        except sqlite3.Error as e:
+            plt.close("all")
+            raise FiguresError(f"{study.path}: {name}: {e}") from None
+        finally:
+            study.close()
+        return save(fig, study, name, formats)
+
+
+def draw_all(study_dir, only=None, formats=FORMATS, log=None, jobs=None):
+    """Draws the figures (all, or the names in `only`) into STUDY_DIR/figures.
+
+    jobs: processes drawing at a time (default: one per core, at most one per figure).
+    Returns the paths written, in figure order; raises FiguresError on a bad database or
+    name (the columns every requested figure reads are checked before anything is drawn)."""
+    names = list(dict.fromkeys(only)) if only else list(FIGURES)
+    unknown = [n for n in names if n not in FIGURES]
+    if unknown:
+        raise FiguresError(f"unknown figure {', '.join(unknown)} (known: {', '.join(FIGURES)})")
+    bad = [f for f in formats if f not in SAVE_METADATA]
+    if bad or not formats:
+        raise FiguresError(f"unknown format {', '.join(bad) or '(none)'} (known: png, svg)")
+    study = Study(study_dir)
+    try:
+        reads = {}
+        for name in names:
+            for table, columns in READS[name].items():
+                reads.setdefault(table, set()).update(columns.split())
+        study.require(reads)
+    finally:
+        study.close()
+    written = []
+
+    def done(paths):
+        written.extend(paths)
+        for path in paths if log else ():
+            log(path)
+
+    jobs = max(1, min(jobs or os.cpu_count() or 1, len(names)))
+    if jobs == 1:
+        for name in names:
+            done(draw_one(study_dir, name, formats))
+        return written
+    context = multiprocessing.get_context(
+        "fork" if "fork" in multiprocessing.get_all_start_methods() else None)
+    pool = concurrent.futures.ProcessPoolExecutor(jobs, mp_context=context)
+    try:
+        # the slowest first, so that the processes finish together
+        futures = {n: pool.submit(draw_one, study_dir, n, formats)
+                   for n in sorted(names, key=lambda n: -COST[n])}
+        for name in names:
+            done(futures[name].result())
+    finally:
+        pool.shutdown(cancel_futures=True)
+    return written
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(prog="vertisim_figures", description=__doc__.split("\n")[0])
+    parser.add_argument("study_dir", metavar="STUDY_DIR")
+    parser.add_argument("--only", nargs="+", action="extend", metavar="NAME",
+                        help=f"figures to draw (default all): {', '.join(FIGURES)}")
+    parser.add_argument("--formats", default=",".join(FORMATS),
+                        help="comma-separated output formats (default png,svg)")
+    parser.add_argument("--jobs", type=int, default=None, metavar="N",
+                        help="figures drawn at a time (default: one per core)")
+    args = parser.parse_args(argv)
+    only = [n for item in (args.only or []) for n in item.split(",") if n]
+    formats = [f.strip().lower() for f in args.formats.split(",") if f.strip()]
+    try:
+        draw_all(args.study_dir, only=only or None, formats=formats, log=print, jobs=args.jobs)
+    except FiguresError as e:
+        print(f"vertisim_figures: error: {e}", file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

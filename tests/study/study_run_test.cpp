@@ -263,6 +263,55 @@ TEST_F(StudyRun, AStudyInterruptedAndResumedGivesTheSameDatabase) {
     EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
 }
 
+// A study on gridded wind data (wind.gridded, unchanged): two windy days then two calm ones. The
+// data's first record is the period's first hour, the clusters separate the windy days from the
+// calm ones exactly, and the headwind costs energy.
+TEST(StudyCli, GriddedWindDataIsStudiedDayByDay) {
+  const fs::path dir = fs::temp_directory_path() / ("vertisim-gridded-" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  {
+    std::ofstream csv(dir / "wind.csv");
+    csv << "# units: altitude=ft speed=mph\ntime,lat,lon,altitude,speed,direction\n";
+    for (int h = 0; h < 4 * 24; ++h) {
+      char time[32];
+      std::snprintf(time, sizeof time, "2015-01-%02dT%02d:00:00Z", 1 + h / 24, h % 24);
+      const int speed = h < 48 ? 40 : 0;  // from 13 deg: a headwind A -> B
+      for (const char* lat : {"36.0", "38.0"})
+        for (const char* lon : {"-122.5", "-121.0"})
+          csv << time << ',' << lat << ',' << lon << ",1500," << speed << ",13\n";
+    }
+  }
+  std::ofstream(dir / "study.yaml")
+      << "name: gridded\nscenario: " << VERTISIM_SOURCE_DIR
+      << "/scenarios/monterey.yaml\nroutes: {distances: [40 mi]}\n"
+         "wind: {plugin: wind.gridded, params: {file: "
+      << (dir / "wind.csv").string()
+      << "}}\nperiod: {start: 2015-01-01, end: 2015-01-05}\n"
+         "clustering: {clusters: 2, max_clusters: 3}\n"
+         "planning: {step: 15 min, soc_levels: 8, time_limit: 60 s}\n"
+         "validation: {sample_days: 0}\nfigures: {draw: false}\noutputs: {dir: "
+      << (dir / "out").string() << "}\n";
+  const Result r = vertisim("study " + (dir / "study.yaml").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const Db db(dir / "out" / "study.sqlite");
+  EXPECT_EQ(
+      db.rows("SELECT day, cluster FROM days ORDER BY day"),
+      (std::vector<std::vector<std::string>>{
+          {"2015-01-01", "0"}, {"2015-01-02", "0"}, {"2015-01-03", "1"}, {"2015-01-04", "1"}}));
+  // Calm days fly at the still-air energy; the headwind days need more A -> B.
+  const double calm = std::stod(db.one("SELECT still_air_energy_ab_kwh FROM distances"));
+  EXPECT_NEAR(std::stod(db.one("SELECT MAX(energy_kwh) FROM flights WHERE direction = 'AB' AND "
+                               "day >= '2015-01-03'")),
+              calm, 1e-9 * calm);
+  EXPECT_GT(std::stod(db.one("SELECT MIN(energy_kwh) FROM flights WHERE direction = 'AB' AND "
+                             "day < '2015-01-03'")),
+            calm * 1.05);
+  // Every day of the period flown by both plans (sample_days: 0).
+  EXPECT_EQ(db.one("SELECT COUNT(*) FROM resilience WHERE days = 4"), "2");
+  fs::remove_all(dir);
+}
+
 TEST(StudyCli, BadStudyFileIsOneLocatedError) {
   const Result set = vertisim("study " + kTiny + " --set clustering.restarts=0");
   EXPECT_EQ(set.exit_code, 2) << set.output;

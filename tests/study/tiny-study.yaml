@@ -7,7 +7,7 @@ routes:
   origin: A
   destination: B
   course: 13 deg
-  distances: [30 mi, 80 mi]
+  distances: [5 mi, 80 mi]   # 5 mi flies the truncated short-route profile
 wind:
   plugin: wind.synthetic
   params: {years: 0.1, seed: 7}

@@ -52,11 +52,12 @@ from matplotlib import colors as mcolors  # noqa: E402
 from matplotlib import patheffects  # noqa: E402
 from matplotlib.collections import LineCollection  # noqa: E402
 from matplotlib.patches import Rectangle  # noqa: E402
+from matplotlib.ticker import MaxNLocator  # noqa: E402
 
 DPI = 150
 FORMATS = ("png", "svg")
 SAVE_METADATA = {"png": {"Software": None}, "svg": {"Date": None, "Creator": None}}
-EXPLAINED_THRESHOLD = 70.0  # % (the elbow figure's dashed line)
+EXPLAINED_THRESHOLD = 0.70  # the elbow's dashed line unless the study has explained_threshold
 
 STYLE = {  # in effect while a figure is made and saved (the caller's rcParams are untouched)
     "svg.hashsalt": "vertisim",
@@ -264,18 +265,24 @@ def fig_clusters(s, column, to_unit, ylabel, what):
     pct = 1.0 if shares and max(v or 0 for v in shares.values()) > 1.0 + 1e-9 else 100.0
     flights = s.q(f"SELECT direction, day, hour, {column} FROM flights "
                   "WHERE distance_mi BETWEEN ? AND ?", lo, hi)
-    cents = s.q(f"SELECT direction, cluster, hour, {column} FROM centroids "
-                "WHERE distance_mi BETWEEN ? AND ? ORDER BY cluster, hour", lo, hi)
+    cents = s.q(f"SELECT direction, cluster, hour, AVG({column}) FROM centroids "
+                "WHERE distance_mi BETWEEN ? AND ? GROUP BY direction, cluster, hour "
+                "ORDER BY cluster, hour", lo, hi)
     days = sorted(day_cluster)
     day_index = {d: i for i, d in enumerate(days)}
     hours = 24
     if flights:
         hours = max(24, max(int(f[2]) for f in flights) + 1)
-    members = {"AB": np.full((len(days), hours), np.nan), "BA": np.full((len(days), hours), np.nan)}
+    # the mean over an hour's departures (several when departures are sub-hourly)
+    sums = {dr: np.zeros((len(days), hours)) for dr in ("AB", "BA")}
+    counts = {dr: np.zeros((len(days), hours)) for dr in ("AB", "BA")}
     for direction, day, hour, value in flights:
         i = day_index.get(day)
-        if i is not None and direction in members and value is not None:
-            members[direction][i, int(hour)] = value * to_unit
+        if i is not None and direction in sums and value is not None:
+            sums[direction][i, hour] += value * to_unit
+            counts[direction][i, hour] += 1
+    members = {dr: np.where(counts[dr] > 0, sums[dr] / np.maximum(counts[dr], 1), np.nan)
+               for dr in sums}
     labels = np.array([day_cluster[d] for d in days])
     clusters = sorted(set(day_cluster.values()) | {c[1] for c in cents})
     hx = np.arange(hours)
@@ -330,10 +337,17 @@ def fig_duration_clusters(s):
     return fig_clusters(s, "duration_s", 1.0 / 60.0, "flight duration (min)", "Flight duration")
 
 
+def offset_scale(distances):
+    """A small x step (mi) for points side by side at a distance: a fraction of the spacing
+    of the distances, and of the axis' span when the distances are few and far apart."""
+    if len(distances) < 2:
+        return 10.0
+    return min(float(np.min(np.diff(distances))), 0.12 * (distances[-1] - distances[0]))
+
+
 def cluster_offsets(distances, clusters):
     """x offsets (mi) that spread the clusters around each distance."""
-    spacing = np.min(np.diff(distances)) if len(distances) > 1 else 10.0
-    width = 0.6 * spacing
+    width = 0.6 * offset_scale(distances)
     k = len(clusters)
     return {c: (i - (k - 1) / 2.0) * width / max(k, 1) for i, c in enumerate(clusters)}
 
@@ -379,7 +393,7 @@ def fig_charging_time(s):
         no_data(ax)
         return fig
     d = np.array([r[0] for r in rows], float)
-    off = 0.12 * (np.min(np.diff(d)) if len(d) > 1 else 10.0)
+    off = 0.12 * offset_scale(d)
     for (mean_i, lo_i, hi_i), which, color, marker, sign in (
             ((1, 2, 3), "origin", "C0", "o", -1), ((4, 5, 6), "destination", "C3", "s", 1)):
         mean = nan_floats([r[mean_i] for r in rows]) / 3600.0
@@ -461,17 +475,15 @@ def fig_fleet_heatmap(s):
                 sub = {"time_limit": "time limit", "failed": "failed",
                        "feasible": "feasible"}.get(status)
                 write(j, i, f"{fleet}", sub, fc=fc)
-    shares = {v[2] for v in res.values() if v[2] is not None}
     for d, (fleet, plan_cluster, share, sample_days) in res.items():
         i = ri[d]
         if fleet is None:
             fc = paint(res_col, i, None, face="0.93", hatch="//", edge="0.6")
             write(res_col, i, "none", fc=fc)
         else:
-            sub = f"plan {plan_cluster}" if plan_cluster is not None else None
-            if len(shares) > 1 and share is not None:
-                sub = (sub + ", " if sub else "") + f"{share * 100:.0f} %"
-            write(res_col, i, f"{fleet}", sub, fc=paint(res_col, i, fleet))
+            sub = " · ".join(([f"plan {plan_cluster}"] if plan_cluster is not None else []) +
+                             ([f"{share * 100:.0f} %"] if share is not None else []))
+            write(res_col, i, f"{fleet}", sub or None, fc=paint(res_col, i, fleet))
     ax.set_xlim(-0.5, res_col + 0.5)
     ax.set_ylim(nrow - 0.5, -0.5)
     ax.set_xticks(list(range(ncol)) + [res_col])
@@ -489,14 +501,16 @@ def fig_fleet_heatmap(s):
         spine.set_visible(False)
     if all_vals.size:
         sm = plt.cm.ScalarMappable(norm=norm, cmap=cmap)
-        fig.colorbar(sm, ax=ax, shrink=0.8, pad=0.02).set_label("fleet (aircraft)")
+        fig.colorbar(sm, ax=ax, shrink=0.8, pad=0.02,
+                     ticks=MaxNLocator(integer=True)).set_label("fleet (aircraft)")
     note = ["×: no plan exists (infeasible); dashed: not proven optimal"]
     if res:
-        share_txt = f"≥ {next(iter(shares)) * 100:.0f} %" if len(shares) == 1 else "the share"
+        need = s.float_key("zero_spill_share")
         samples = {v[3] for v in res.values() if v[3] is not None}
-        days_txt = (f" of {next(iter(samples))} sample days" if len(samples) == 1
-                    else " of the sample days")
-        note.append(f"resilient: smallest fleet with zero spill on {share_txt}{days_txt}")
+        of_days = f"{samples.pop()} sample days" if len(samples) == 1 else "the sample days"
+        note.append("resilient: smallest fleet whose plan has zero spill on "
+                    + (f"≥ {need * 100:g} %" if need is not None else "enough")
+                    + f" of {of_days}\n(the plan's cluster · its zero-spill share)")
     ax.annotate("\n".join(note), xy=(0.0, 0.0), xycoords="axes fraction", xytext=(0, -34),
                 textcoords="offset points", ha="left", va="top", fontsize=6.5, color="0.3")
     return fig
@@ -518,9 +532,10 @@ def fig_elbow(s):
         if sel:
             k, e = zip(*sel)
             ax.plot(k, np.array(e) * 100.0, "-o", ms=2.5, lw=1.1, color=cmap(norm(d)))
-    ax.axhline(EXPLAINED_THRESHOLD, color="0.25", ls="--", lw=1.0)
-    ax.text(ax.get_xlim()[1], EXPLAINED_THRESHOLD, f"{EXPLAINED_THRESHOLD:g} % ", ha="right",
-            va="bottom", fontsize=8, color="0.25")
+    threshold = 100.0 * s.float_key("explained_threshold", EXPLAINED_THRESHOLD)
+    ax.axhline(threshold, color="0.25", ls="--", lw=1.0)
+    ax.text(ax.get_xlim()[1], threshold, f"{threshold:g} % ", ha="right", va="bottom",
+            fontsize=8, color="0.25")
     chosen = s.key("clusters")
     if chosen and chosen.isdigit():
         ax.axvline(int(chosen), color="0.5", ls=":", lw=1.0)

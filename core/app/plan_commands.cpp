@@ -56,6 +56,15 @@ std::string json_string(const std::string& text) {
   return out + "\"";
 }
 
+// JSON has no infinity or NaN (an infeasible plan's bound): null.
+std::string json_number(double v) {
+  if (!std::isfinite(v)) return "null";
+  std::ostringstream out;
+  out.precision(17);
+  out << v;
+  return out.str();
+}
+
 void publish(const fs::path& file, const std::function<void(std::ostream&)>& body) {
   sdk::AtomicFile out(file);
   body(out.stream());
@@ -152,8 +161,10 @@ int plan_command(const GlobalOptions& global, const ScenarioOptions& scenario_op
     o.precision(17);
     o << "{\n  \"scenario\": \"" << scenario.name << "\",\n  \"status\": \""
       << sdk::to_string(plan.status) << "\",\n  \"fleet_size\": " << plan.fleet_size
-      << ",\n  \"objective\": " << plan.objective << ",\n  \"best_bound\": " << plan.best_bound
-      << ",\n  \"relative_gap\": " << plan.relative_gap << ",\n  \"solve_s\": " << plan.solve_s
+      << ",\n  \"objective\": " << json_number(plan.objective)
+      << ",\n  \"best_bound\": " << json_number(plan.best_bound)
+      << ",\n  \"relative_gap\": " << json_number(plan.relative_gap)
+      << ",\n  \"solve_s\": " << json_number(plan.solve_s)
       << ",\n  \"rows\": " << plan.rows << ",\n  \"columns\": " << plan.columns
       << ",\n  \"integer_columns\": " << plan.integer_columns << ",\n  \"steps\": " << in.steps
       << ",\n  \"step_s\": " << in.step_s << ",\n  \"soc_levels\": " << in.soc_levels

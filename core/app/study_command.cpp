@@ -10,6 +10,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -296,10 +297,17 @@ void read_cell_result(CellPlan& cell, const std::vector<std::string>& ids) {
   cell.status = status == "time_limit_no_solution" ? "time_limit"
                 : status == "error"                ? "failed"
                                                    : status;
-  cell.objective = p.number("objective", NAN);
-  cell.best_bound = p.number("best_bound", NAN);
-  cell.gap = p.number("relative_gap", NAN);
-  cell.solve_s = p.number("solve_s", NAN);
+  // null (or "inf" from older files) where the planner had no finite value.
+  const auto number = [&](const char* key) {
+    const std::string text = p.string(key, "");
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    return text.empty() || *end != '\0' ? NAN : v;
+  };
+  cell.objective = number("objective");
+  cell.best_bound = number("best_bound");
+  cell.gap = number("relative_gap");
+  cell.solve_s = number("solve_s");
   cell.rows = p.integer("rows", 0);
   cell.columns = p.integer("columns", 0);
   cell.message = p.string("message", "");
@@ -814,7 +822,15 @@ int run_study(const GlobalOptions& global, const StudyOptions& options) {
     CellPlan& cell = cells[i];
     if (cell.status == "infeasible") continue;
     if (fs::exists(cell.dir / "plan_summary.json")) {
-      read_cell_result(cell, ids);
+      try {
+        read_cell_result(cell, ids);
+      } catch (const std::exception& e) {
+        // One unreadable cell is that cell's failure, not the study's.
+        cell.status = "failed";
+        cell.message = std::string("cannot read the planner's result: ") + e.what();
+        cell.plan.reset();
+        cell.fleet = -1;
+      }
       if (cell.plan) ++solved;
     } else {
       const auto it = job_results.find(i);

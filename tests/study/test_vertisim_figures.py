@@ -79,7 +79,7 @@ def make_study_db(path, distances=(40.0, 80.0, 120.0), days=30, clusters=3, seed
                 destination_name="San Jose", course_deg="13", period_start=day_names[0],
                 period_end=(start + datetime.timedelta(days)).isoformat(), days=str(days),
                 clusters=str(clusters), focus_distance_mi=str(focus + 1.0), soc_levels="32",
-                step_s="300")
+                step_s="300", explained_threshold="0.7", zero_spill_share="0.95")
     db.executemany("INSERT INTO study VALUES (?, ?)", keys.items())
 
     def put(table, rows):
@@ -152,7 +152,8 @@ def make_study_db(path, distances=(40.0, 80.0, 120.0), days=30, clusters=3, seed
             if fleet is not None:
                 vals.append((dist, c, crow[c][4], fleet, 1006, rng.randint(0, 20), 480, 478,
                              30.0, 120.0, 600.0, 12000.0, None))
-                resil.append((dist, c, fleet, 100, rng.randint(80, 100), rng.random()))
+                zero = rng.randint(80, 100)
+                resil.append((dist, c, fleet, 100, zero, zero / 100.0))
             for dc in range(clusters):
                 if fleet is not None:
                     cross.append((dist, c, dc, crow[dc][4], 1006,
@@ -161,11 +162,12 @@ def make_study_db(path, distances=(40.0, 80.0, 120.0), days=30, clusters=3, seed
         put("validations", vals)
         put("cross", cross)
         put("resilience", resil)
-        best = [p for p in plans if p[3] is not None]
-        if best and dist < max(distances):
-            put("resilient_fleet", [(dist, max(p[3] for p in best) + 1, best[0][1], 0.95, 100)])
+        ok = [r for r in resil if r[5] >= 0.95]  # the smallest fleet reaching 95 % zero spill
+        if ok and dist < max(distances):
+            best = min(ok, key=lambda r: (r[2], r[1]))
+            put("resilient_fleet", [(dist, best[2], best[1], best[5], 100)])
         else:
-            put("resilient_fleet", [(dist, None, None, 0.95, 100)])
+            put("resilient_fleet", [(dist, None, None, None, 100)])
     put("stages", [("flights", 12.0, ""), ("plans", 300.0, "")])
     db.commit()
     db.close()

@@ -59,10 +59,13 @@ plugin::PluginInstance<Interface> create(const plugin::PluginCatalog& catalog,
                                          std::vector<std::shared_ptr<spdlog::logger>>& loggers) {
   const sdk::Params params(choice.params, choice.params_path);
   // One logger per instance name: a plugin created again (reload_dispatch) writes to the same.
-  const auto same = std::find_if(loggers.begin(), loggers.end(),
-                                 [&](const auto& l) { return l->name() == choice.instance; });
-  if (same == loggers.end()) loggers.push_back(plugin::make_plugin_logger(choice.instance));
-  spdlog::logger& logger = same == loggers.end() ? *loggers.back() : **same;
+  auto same = std::find_if(loggers.begin(), loggers.end(),
+                           [&](const auto& l) { return l->name() == choice.instance; });
+  if (same == loggers.end()) {
+    loggers.push_back(plugin::make_plugin_logger(choice.instance));
+    same = std::prev(loggers.end());
+  }
+  spdlog::logger& logger = **same;
   const kernel::RandomStreams streams(scenario.seed);
   const sdk::PluginContext context{params, plugin::make_plugin_log(logger), info,
                                    choice.instance, streams.seed_for("plugin:" + choice.instance)};

@@ -9,6 +9,7 @@ solver status, validation on the medoid days, and the wind-resilient fleet per d
 Standard library only. Exit code 2 with one error line for a missing or unreadable database.
 """
 
+import math
 import os
 import sqlite3
 import sys
@@ -151,26 +152,36 @@ def report(db):
         "## Fleet per distance",
         "",
         "Fleet of each cluster's plan (status in brackets where not optimal), and the smallest "
-        "plan fleet that flies at least the required share of the sample days with zero spill.",
+        "plan fleet that flies at least the required share of the sample days with zero spill "
+        "(a run that fails, e.g. its audit, counts as a day with spill; `validations.error` "
+        "and `resilience.failed_days` say which).",
         "",
     ]
     clusters = int(keys["clusters"]) if keys.get("clusters") else 0
     rows = []
     for (d,) in db.execute("SELECT distance_mi FROM distances ORDER BY distance_mi"):
         cells = []
-        for status, fleet, gap in db.execute(
-                "SELECT status, fleet, relative_gap FROM plans WHERE distance_mi = ? "
+        for status, fleet, bound in db.execute(
+                "SELECT status, fleet, best_bound FROM plans WHERE distance_mi = ? "
                 "ORDER BY cluster", (d,)):
             if status == "optimal":
                 cells.append(str(fleet))
             elif fleet is not None:
-                cells.append(f"{fleet} ({status}, gap {100 * (gap or 0):.1f} %)")
+                lower = f", fleet ≥ {math.ceil(bound - 1e-6)}" if bound is not None else ""
+                cells.append(f"{fleet} ({status}{lower})")
             else:
                 cells.append(f"({status})")
         r = db.execute("SELECT fleet, plan_cluster, share FROM resilient_fleet WHERE distance_mi = ?",
                        (d,)).fetchone()
-        resilient = (f"{r[0]} (plan of cluster {r[1]}, {100 * r[2]:.0f} % of days)"
-                     if r and r[0] is not None else "none reaches the share")
+        if r and r[0] is not None:
+            resilient = f"{r[0]} (plan of cluster {r[1]}, {100 * r[2]:.0f} % of days)"
+        else:
+            best = db.execute("SELECT fleet, plan_cluster, share, failed_days, days FROM resilience "
+                              "WHERE distance_mi = ? ORDER BY share DESC, fleet LIMIT 1",
+                              (d,)).fetchone()
+            resilient = ("none reaches the share" if best is None else
+                         f"none; best {best[0]} (plan of cluster {best[1]}, {100 * best[2]:.0f} % "
+                         f"of days, {best[3]} of {best[4]} runs failed)")
         rows.append([f"{d:g}"] + cells + [""] * (clusters - len(cells)) + [resilient])
     lines += [table(["mi"] + [f"c{c}" for c in range(clusters)] + ["resilient fleet"], rows), ""]
 

@@ -164,8 +164,8 @@ int plan_command(const GlobalOptions& global, const ScenarioOptions& scenario_op
       << ",\n  \"objective\": " << json_number(plan.objective)
       << ",\n  \"best_bound\": " << json_number(plan.best_bound)
       << ",\n  \"relative_gap\": " << json_number(plan.relative_gap)
-      << ",\n  \"solve_s\": " << json_number(plan.solve_s)
-      << ",\n  \"rows\": " << plan.rows << ",\n  \"columns\": " << plan.columns
+      << ",\n  \"solve_s\": " << json_number(plan.solve_s) << ",\n  \"rows\": " << plan.rows
+      << ",\n  \"columns\": " << plan.columns
       << ",\n  \"integer_columns\": " << plan.integer_columns << ",\n  \"steps\": " << in.steps
       << ",\n  \"step_s\": " << in.step_s << ",\n  \"soc_levels\": " << in.soc_levels
       << ",\n  \"message\": " << json_string(plan.message) << "\n}\n";

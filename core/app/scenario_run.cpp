@@ -67,8 +67,8 @@ plugin::PluginInstance<Interface> create(const plugin::PluginCatalog& catalog,
   }
   spdlog::logger& logger = **same;
   const kernel::RandomStreams streams(scenario.seed);
-  const sdk::PluginContext context{params, plugin::make_plugin_log(logger), info,
-                                   choice.instance, streams.seed_for("plugin:" + choice.instance)};
+  const sdk::PluginContext context{params, plugin::make_plugin_log(logger), info, choice.instance,
+                                   streams.seed_for("plugin:" + choice.instance)};
   return catalog.create<Interface>(choice.name, context, choice.mark);
 }
 
@@ -304,7 +304,8 @@ RunReport run_scenario(const config::Scenario& scenario, ScenarioPlugins& plugin
                   scenario, plugins, planning_inputs(scenario, plugins, inputs.passengers)));
     inputs.fleet.aircraft.emplace();
     for (const sdk::StartingAircraft& a : sdk::fleet_at_start(*plan))
-      inputs.fleet.aircraft->push_back({a.vertiport, plan->inputs.soc_of_level(a.soc_level)});
+      inputs.fleet.aircraft->push_back({a.vertiport, plan->inputs.soc_of_level(a.soc_level),
+                                        a.available_step * plan->inputs.step_s});
     spdlog::info("fleet of {} aircraft from the plan (scenario fleet.size {} not used)",
                  inputs.fleet.aircraft->size(), scenario.fleet.size);
     inputs.plan = plan;

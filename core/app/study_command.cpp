@@ -442,8 +442,10 @@ std::string python_interpreter() {
 // and CI, where the bar is not drawn). Thread-safe.
 class StageProgress {
  public:
+  // Logs to the logger that is the default when it is made.
   StageProgress(std::string label, std::size_t total)
       : label_(std::move(label)), total_(total), bar_(label_, total) {}
+  spdlog::logger& log() const { return *log_; }
   ~StageProgress() { bar_.finish(); }
   void step() {
     const std::lock_guard lock(mutex_);
@@ -455,9 +457,7 @@ class StageProgress {
       const double elapsed =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
       const double eta = done_ > 0 ? elapsed * static_cast<double>(total_ - done_) / done_ : 0.0;
-      spdlog::log(
-          spdlog::get_level() <= spdlog::level::info ? spdlog::level::info : spdlog::get_level(),
-          "study: {} {}/{} ({:.0f} s, ETA {:.0f} s)", label_, done_, total_, elapsed, eta);
+      log_->info("study: {} {}/{} ({:.0f} s, ETA {:.0f} s)", label_, done_, total_, elapsed, eta);
     }
   }
 
@@ -467,6 +467,7 @@ class StageProgress {
   std::size_t total_, done_ = 0, last_tenth_ = 0;
   Progress bar_;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  std::shared_ptr<spdlog::logger> log_ = spdlog::default_logger();
 };
 
 // body(i) for i in [0, n) on `threads` workers (0: every core); the first exception stops the
@@ -540,20 +541,22 @@ Evaluation evaluate_distance(const StudySpec& s, const plugin::PluginCatalog& ca
            opt(r.delay_mean), opt(r.delay_p95), opt(r.delay_max), opt(r.energy_kwh),
            r.error.empty() ? Cell{} : Cell{r.error}});
       if (!r.error.empty())
-        spdlog::warn("study: validation of {} cluster {} on {}: {}", distance_label(distance_m),
-                     cell->cluster, day_text(day), r.error);
+        progress.log().warn("study: validation of {} cluster {} on {}: {}",
+                            distance_label(distance_m), cell->cluster, day_text(day), r.error);
     }
-    int zero = 0;
+    int zero = 0, failed = 0;
     for (int day : sample) {
       check_interrupt();
       const DayRun r =
           runner.fly(cell->plan, s.period_start_unix_s + static_cast<std::int64_t>(day) * 86400);
       progress.step();
       if (r.spill == 0) ++zero;
+      if (!r.error.empty()) ++failed;
     }
     const double share = sample.empty() ? 0.0 : static_cast<double>(zero) / sample.size();
     e.resilience.push_back({mi, plan_cluster, static_cast<std::int64_t>(cell->fleet), sample_size,
-                            static_cast<std::int64_t>(zero), share});
+                            static_cast<std::int64_t>(zero), share,
+                            static_cast<std::int64_t>(failed)});
     if (share >= s.validation.zero_spill_share - 1e-12 &&
         (best_fleet < 0 || cell->fleet < best_fleet)) {
       best_fleet = cell->fleet;
@@ -857,13 +860,16 @@ int run_study(const GlobalOptions& global, const StudyOptions& options) {
   std::vector<Evaluation> evaluations(routes.size());
   {
     StageProgress progress("day runs", total_runs);
-    // Each run would log its fleet and plan at info level: thousands of lines saying the same.
-    const auto log_level = spdlog::get_level();
-    if (log_level == spdlog::level::info) spdlog::set_level(spdlog::level::warn);
-    struct RestoreLevel {
-      spdlog::level::level_enum level;
-      ~RestoreLevel() { spdlog::set_level(level); }
-    } restore{log_level};
+    // Thousands of runs would each log their fleet, their plan and every aircraft that lands
+    // below the reserve: the runs log nowhere, and what fails is recorded in the database.
+    const auto study_log = spdlog::default_logger();
+    auto quiet = study_log->clone("runs");
+    quiet->set_level(spdlog::level::off);
+    spdlog::set_default_logger(quiet);
+    struct RestoreLogger {
+      std::shared_ptr<spdlog::logger> log;
+      ~RestoreLogger() { spdlog::set_default_logger(log); }
+    } restore{study_log};
     parallel_for(routes.size(), s.jobs, [&](std::size_t d) {
       std::vector<const CellPlan*> plans;
       for (const auto& cell : cells)
@@ -1130,7 +1136,8 @@ int run_study(const GlobalOptions& global, const StudyOptions& options) {
                                     {"fleet", "INTEGER"},
                                     {"days", "INTEGER"},
                                     {"zero_spill_days", "INTEGER"},
-                                    {"share", "REAL"}},
+                                    {"share", "REAL"},
+                                    {"failed_days", "INTEGER"}},
                                    std::move(resilience_rows)));
   tables.push_back(study::table_of("resilient_fleet",
                                    {{"distance_mi", "REAL"},

@@ -99,6 +99,19 @@ DaySimulation::DaySimulation(DayInputs inputs, sdk::DispatchPolicy& dispatch,
     if (!(f.soc >= 0.0 && f.soc <= 1.0))
       throw std::invalid_argument("DaySimulation: initial SoC must lie in [0, 1]");
     const auto v = static_cast<std::size_t>(f.vertiport);
+    if (f.available_s > 0.0) {
+      AircraftAgent a;
+      a.id = static_cast<int>(aircraft_.size());
+      a.vertiport = f.vertiport;
+      a.destination = f.vertiport;
+      a.soc = a.soc_liftoff = f.soc;
+      a.activity = Activity::flying;
+      const int id = a.id;
+      sim_.schedule_at(to_ticks(f.available_s), [this, id] { enter_network(id); });
+      aircraft_.push_back(std::move(a));
+      min_soc_seen_ = std::min(min_soc_seen_, f.soc);
+      continue;
+    }
     if (++placed[v] > inputs_.network.vertiports[v].parking_pads) {
       std::size_t count = 0;
       for (const auto& g : fleet) count += g.vertiport == f.vertiport ? 1 : 0;
@@ -681,6 +694,17 @@ void DaySimulation::finish_deboarding(int id) {
   }
   a.on_board.clear();
   park(id);
+}
+
+void DaySimulation::enter_network(int id) {
+  AircraftAgent& a = aircraft_[static_cast<std::size_t>(id)];
+  a.waiting = Waiting::pad;
+  vertiports_[static_cast<std::size_t>(a.destination)].pads->request([this, id] {
+    AircraftAgent& b = aircraft_[static_cast<std::size_t>(id)];
+    b.waiting = Waiting::none;
+    b.pad_at = b.vertiport = b.destination;
+    park(id);
+  });
 }
 
 void DaySimulation::park(int id) {

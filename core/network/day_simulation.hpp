@@ -69,6 +69,10 @@ struct FleetPlacement {
   struct Aircraft {
     int vertiport = 0;
     double soc = 1.0;
+    // > 0: the aircraft is still on a flight or charge that crosses the start of the day (a
+    // plan's periodic steady state) and enters the vertiport at this time, taking a parking pad
+    // then; until then it is airborne to the vertiport for the policy and holds no pad.
+    double available_s = 0.0;
   };
   std::optional<std::vector<Aircraft>> aircraft;
 };
@@ -178,6 +182,7 @@ class DaySimulation final : private sdk::NetworkView, private sdk::CommandSink {
   void reach_pad(int aircraft);
   void finish_deboarding(int aircraft);
   void park(int aircraft);
+  void enter_network(int aircraft);  // an aircraft of the starting state whose arc ends now
   void start_charging(int aircraft);
   void finish_charging(int aircraft);
   void settle_soc(AircraftAgent& a, double new_soc, const char* where);

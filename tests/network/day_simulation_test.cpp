@@ -396,6 +396,42 @@ TEST(DaySimulation, ArrivalWithoutAFreePadHoldsUntilOneIsFreed) {
   EXPECT_EQ(metric(r, "vertiport.B.holds"), 1.0);
 }
 
+// A plan's starting state: aircraft still on a flight across the start of the day enter their
+// vertiport when that flight ends. They hold no pad before (5 aircraft at A with 4 pads), are
+// airborne for the policy, cannot be commanded, and become idle when they enter.
+TEST(DaySimulation, AircraftOfTheStartingStateEnterWhenTheirArcEnds) {
+  DayInputs in = two_vertiports(1, 0);  // 4 parking pads at A
+  in.fleet.aircraft.emplace();
+  for (int k = 0; k < 4; ++k) in.fleet.aircraft->push_back({0, 0.9, 0.0});
+  in.fleet.aircraft->push_back({0, 0.6, 900.0});
+  std::vector<std::pair<double, int>> idle;
+  ScriptedPolicy policy(
+      [&](const sdk::NetworkEvent& e, const sdk::NetworkView& view, sdk::CommandSink& c) {
+        if (e.type == NetworkEventType::start) {
+          const sdk::AircraftStatus late = view.aircraft(4);
+          EXPECT_EQ(late.state, sdk::AircraftState::flying);
+          EXPECT_EQ(late.vertiport, -1);
+          EXPECT_EQ(late.destination, 0);
+          EXPECT_DOUBLE_EQ(late.soc, 0.6);
+          EXPECT_FALSE(c.fly({4, 1, 0}).accepted);  // not there yet
+          EXPECT_TRUE(c.fly({0, 1, 0}).accepted);   // frees a pad at A at take-off
+        }
+        if (e.type == NetworkEventType::aircraft_idle) idle.push_back({e.time_s, e.aircraft});
+      });
+  FlatCharger charger(315e3);
+  DaySimulation day(in, policy, "p", charger, "c", half_hour);
+  const DayResult r = day.run();
+  ASSERT_TRUE(r.audit.passed) << r.audit.failures.front();
+  ASSERT_FALSE(idle.empty());
+  EXPECT_DOUBLE_EQ(idle.front().first, 900.0);
+  EXPECT_EQ(idle.front().second, 4);
+  // Without the free pad it would wait: five aircraft never fit on four pads at once.
+  DayInputs full = two_vertiports(1, 0);
+  full.fleet.aircraft.emplace();
+  for (int k = 0; k < 5; ++k) full.fleet.aircraft->push_back({0, 0.9, 0.0});
+  EXPECT_THROW(DaySimulation(full, policy, "p", charger, "c", half_hour), std::invalid_argument);
+}
+
 TEST(DaySimulation, PolicyThatThrowsBecomesAPluginErrorNamingIt) {
   DayInputs in = two_vertiports(1, 1);
   ScriptedPolicy policy([](const sdk::NetworkEvent&, const sdk::NetworkView&, sdk::CommandSink&) {

@@ -9,7 +9,6 @@ solver status, validation on the medoid days, and the wind-resilient fleet per d
 Standard library only. Exit code 2 with one error line for a missing or unreadable database.
 """
 
-import math
 import os
 import sqlite3
 import sys
@@ -167,7 +166,7 @@ def report(db):
             if status == "optimal":
                 cells.append(str(fleet))
             elif fleet is not None:
-                lower = f", fleet ≥ {math.ceil(bound - 1e-6)}" if bound is not None else ""
+                lower = f", bound {bound:.3f}" if bound is not None else ""
                 cells.append(f"{fleet} ({status}{lower})")
             else:
                 cells.append(f"({status})")

@@ -91,15 +91,41 @@ DaySimulation::DaySimulation(DayInputs inputs, sdk::DispatchPolicy& dispatch,
         fleet.push_back({static_cast<int>(v), inputs_.fleet.initial_soc});
     }
   }
+  // Aircraft still on an arc of the starting state park at once where a pad is left after the
+  // idle ones (earliest arc end first), and enter when their arc ends otherwise.
+  std::vector<bool> delayed(fleet.size(), false);
+  {
+    std::vector<int> free(n, 0);
+    for (std::size_t v = 0; v < n; ++v) free[v] = inputs_.network.vertiports[v].parking_pads;
+    std::vector<std::size_t> late;
+    for (std::size_t i = 0; i < fleet.size(); ++i) {
+      const auto v = static_cast<std::size_t>(fleet[i].vertiport);
+      if (fleet[i].available_s > 0.0)
+        late.push_back(i);
+      else if (v < n)
+        --free[v];
+    }
+    std::stable_sort(late.begin(), late.end(), [&](std::size_t a, std::size_t b) {
+      return fleet[a].available_s < fleet[b].available_s;
+    });
+    for (std::size_t i : late) {
+      const auto v = static_cast<std::size_t>(fleet[i].vertiport);
+      if (v < n && free[v] > 0)
+        --free[v];
+      else
+        delayed[i] = true;
+    }
+  }
   std::vector<int> placed(n, 0);
   min_soc_seen_ = 1.0;
-  for (const FleetPlacement::Aircraft& f : fleet) {
+  for (std::size_t i = 0; i < fleet.size(); ++i) {
+    const FleetPlacement::Aircraft& f = fleet[i];
     if (f.vertiport < 0 || static_cast<std::size_t>(f.vertiport) >= n)
       throw std::invalid_argument("DaySimulation: aircraft placed at an unknown vertiport");
     if (!(f.soc >= 0.0 && f.soc <= 1.0))
       throw std::invalid_argument("DaySimulation: initial SoC must lie in [0, 1]");
     const auto v = static_cast<std::size_t>(f.vertiport);
-    if (f.available_s > 0.0) {
+    if (delayed[i]) {
       AircraftAgent a;
       a.id = static_cast<int>(aircraft_.size());
       a.vertiport = f.vertiport;

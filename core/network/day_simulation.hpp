@@ -70,8 +70,9 @@ struct FleetPlacement {
     int vertiport = 0;
     double soc = 1.0;
     // > 0: the aircraft is still on a flight or charge that crosses the start of the day (a
-    // plan's periodic steady state) and enters the vertiport at this time, taking a parking pad
-    // then; until then it is airborne to the vertiport for the policy and holds no pad.
+    // plan's periodic steady state). It is parked at once if a pad is left after the idle
+    // aircraft (earliest arc end first); otherwise it enters the vertiport at this time, taking
+    // a pad then, and until then it is airborne to the vertiport for the policy.
     double available_s = 0.0;
   };
   std::optional<std::vector<Aircraft>> aircraft;

@@ -396,9 +396,10 @@ TEST(DaySimulation, ArrivalWithoutAFreePadHoldsUntilOneIsFreed) {
   EXPECT_EQ(metric(r, "vertiport.B.holds"), 1.0);
 }
 
-// A plan's starting state: aircraft still on a flight across the start of the day enter their
-// vertiport when that flight ends. They hold no pad before (5 aircraft at A with 4 pads), are
-// airborne for the policy, cannot be commanded, and become idle when they enter.
+// A plan's starting state: an aircraft still on a flight across the start of the day for which
+// no pad is left enters its vertiport when that flight ends (5 aircraft at A with 4 pads). It
+// holds no pad before, is airborne for the policy, cannot be commanded, and becomes idle when it
+// enters. With a pad left it is parked at once.
 TEST(DaySimulation, AircraftOfTheStartingStateEnterWhenTheirArcEnds) {
   DayInputs in = two_vertiports(1, 0);  // 4 parking pads at A
   in.fleet.aircraft.emplace();
@@ -430,6 +431,20 @@ TEST(DaySimulation, AircraftOfTheStartingStateEnterWhenTheirArcEnds) {
   full.fleet.aircraft.emplace();
   for (int k = 0; k < 5; ++k) full.fleet.aircraft->push_back({0, 0.9, 0.0});
   EXPECT_THROW(DaySimulation(full, policy, "p", charger, "c", half_hour), std::invalid_argument);
+  // Three idle aircraft and one on an arc: a pad is left, so it is parked at once.
+  DayInputs room = two_vertiports(1, 0);
+  room.fleet.aircraft.emplace();
+  for (int k = 0; k < 3; ++k) room.fleet.aircraft->push_back({0, 0.9, 0.0});
+  room.fleet.aircraft->push_back({0, 0.6, 900.0});
+  ScriptedPolicy check(
+      [&](const sdk::NetworkEvent& e, const sdk::NetworkView& view, sdk::CommandSink&) {
+        if (e.type == NetworkEventType::start) {
+          EXPECT_EQ(view.aircraft(3).state, sdk::AircraftState::idle);
+          EXPECT_EQ(view.aircraft(3).vertiport, 0);
+        }
+      });
+  DaySimulation parked(room, check, "p", charger, "c", half_hour);
+  EXPECT_TRUE(parked.run().audit.passed);
 }
 
 TEST(DaySimulation, PolicyThatThrowsBecomesAPluginErrorNamingIt) {

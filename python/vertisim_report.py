@@ -84,14 +84,12 @@ def headline(db, keys):
     still = [d for (d, ab, ba) in db.execute(
         "SELECT distance_mi, still_air_energy_ab_kwh, still_air_energy_ba_kwh FROM distances")
         if ab + ba <= usable]
-    median_ok = []
-    for d in distances:
-        trips = sorted(r[0] for r in db.execute(
-            """SELECT a.energy_kwh + b.energy_kwh FROM flights a JOIN flights b
-               ON a.distance_mi = b.distance_mi AND a.day = b.day AND a.hour = b.hour
-               WHERE a.distance_mi = ? AND a.direction = 'AB' AND b.direction = 'BA'""", (d,)))
-        if trips and trips[len(trips) // 2] <= usable:
-            median_ok.append(d)
+    # One grouped pass over the table: A→B + B→A of the same departure hour, per distance.
+    trips = {}
+    for d, trip in db.execute("SELECT distance_mi, SUM(energy_kwh) FROM flights "
+                              "GROUP BY distance_mi, day, hour"):
+        trips.setdefault(d, []).append(trip)
+    median_ok = [d for d, t in trips.items() if sorted(t)[len(t) // 2] <= usable]
     out["round_trip"] = (
         f"up to {max(still):g} mi in still air" if still else "no distance in still air")
     out["round_trip"] += (f"; up to {max(median_ok):g} mi on the median hour of the period"

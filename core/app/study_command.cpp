@@ -391,12 +391,17 @@ class DayRunner {
 // The cell scenario of a distance for runs that fly in a wind given to them (the study's
 // time-shifted view) or plan on centroids: its own wind is still air, so that loading its
 // plugins does not build the study's wind again.
-config::Scenario calm_scenario(const StudySpec& s, double distance_m) {
-  sdk::ParamNode doc = study::cell_document(s, distance_m, s.demand_day_unix_s);
+sdk::ParamNode in_still_air(sdk::ParamNode doc) {
   sdk::ParamNode calm = sdk::ParamNode::make_map();
   calm.set("plugin", sdk::ParamNode::make_scalar("wind.calm"));
-  doc.find("plugins")->set("wind", calm);
-  return config::parse_scenario(doc, s.scenario_file.string(), s.scenario_file.parent_path());
+  doc.find("plugins")->set("wind", std::move(calm));
+  return doc;
+}
+
+config::Scenario calm_scenario(const StudySpec& s, double distance_m) {
+  return config::parse_scenario(
+      in_still_air(study::cell_document(s, distance_m, s.demand_day_unix_s)),
+      s.scenario_file.string(), s.scenario_file.parent_path());
 }
 
 // Days of the period to fly every plan on: all of them, or a seeded sample (sorted).
@@ -570,20 +575,27 @@ Evaluation evaluate_distance(const StudySpec& s, const plugin::PluginCatalog& ca
   return e;
 }
 
-// Runs one of the study's Python modules on the study folder.
-void run_study_module(const std::string& name, const fs::path& study_dir) {
-  const fs::path module = study_module(name);
-  if (module.empty()) throw std::runtime_error("the study module " + name + " is not installed");
-  ProcessJob job;
-  job.id = name;
-  job.argv = {python_interpreter(), module.string(), study_dir.string()};
-  job.log_file = study_dir / (module.stem().string() + ".log");
-  ProcessPool pool(PoolOptions{1});
-  const auto results = pool.run_all({job});
-  const ProcessResult& r = results.front();
-  if (r.outcome != ProcessOutcome::exited || r.exit_code != 0) {
-    throw std::runtime_error(name + " failed (" + describe(r) + "): " + r.last_error_line +
-                             " (log: " + job.log_file.string() + ")");
+// Runs the study's Python modules (e.g. the report and the figures) on the study folder, side by
+// side: each reads the database alone.
+void run_study_modules(const std::vector<std::string>& names, const fs::path& study_dir) {
+  std::vector<ProcessJob> jobs;
+  for (const std::string& name : names) {
+    const fs::path module = study_module(name);
+    if (module.empty()) throw std::runtime_error("the study module " + name + " is not installed");
+    ProcessJob job;
+    job.id = name;
+    job.argv = {python_interpreter(), module.string(), study_dir.string()};
+    job.log_file = study_dir / (module.stem().string() + ".log");
+    jobs.push_back(std::move(job));
+  }
+  ProcessPool pool(PoolOptions{static_cast<unsigned>(jobs.size())});
+  const auto results = pool.run_all(jobs);
+  if (pool.interrupted()) throw Interrupted();
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const ProcessResult& r = results[i];
+    if (!r.succeeded())
+      throw std::runtime_error(jobs[i].id + " failed (" + describe(r) + "): " + r.last_error_line +
+                               " (log: " + jobs[i].log_file.string() + ")");
   }
 }
 
@@ -591,8 +603,7 @@ int draw_study_figures(const fs::path& study_dir) {
   if (!fs::exists(study_dir / "study.sqlite"))
     throw std::runtime_error("no study database in '" + study_dir.string() +
                              "': run the study first");
-  run_study_module("vertisim_report.py", study_dir);
-  run_study_module("vertisim_figures.py", study_dir);
+  run_study_modules({"vertisim_report.py", "vertisim_figures.py"}, study_dir);
   std::printf("report and figures of %s redrawn\n", study_dir.string().c_str());
   return 0;
 }
@@ -695,10 +706,7 @@ int run_study(const GlobalOptions& global, const StudyOptions& options) {
     const config::Scenario cell_scenario =
         config::parse_scenario(doc, s.scenario_file.string(), s.scenario_file.parent_path());
     // The charger and aircraft of the cell (its wind is not used: τ and κ come from centroids).
-    sdk::ParamNode calm_doc = doc;
-    sdk::ParamNode calm = sdk::ParamNode::make_map();
-    calm.set("plugin", sdk::ParamNode::make_scalar("wind.calm"));
-    calm_doc.find("plugins")->set("wind", calm);
+    const sdk::ParamNode calm_doc = in_still_air(doc);
     ScenarioPlugins cp = load_plugins(
         catalog,
         config::parse_scenario(calm_doc, s.scenario_file.string(), s.scenario_file.parent_path()));
@@ -955,7 +963,8 @@ int run_study(const GlobalOptions& global, const StudyOptions& options) {
                   {"below_reserve", "INTEGER"},
                   {"rta_fallbacks", "INTEGER"}},
                  per_distance * flights.size(),
-                 {}};
+                 {},
+                 {"distance_mi, direction"}};
     std::vector<std::string> day_names;
     for (int day = 0; day < days; ++day)
       day_names.push_back(day_text(s.period_start_unix_s + day * 86400LL));
@@ -1157,11 +1166,13 @@ int run_study(const GlobalOptions& global, const StudyOptions& options) {
   check_interrupt();
   study::write_study_database(s.output_dir / "study.sqlite", tables);
   study::write_study_csv(s.output_dir / "csv", tables);
-  run_study_module("vertisim_report.py", s.output_dir);
   clock.done("outputs", (s.output_dir / "study.sqlite").string());
   if (s.draw_figures && !options.no_figures) {
-    run_study_module("vertisim_figures.py", s.output_dir);
-    clock.done("figures", (s.output_dir / "figures").string());
+    run_study_modules({"vertisim_report.py", "vertisim_figures.py"}, s.output_dir);
+    clock.done("report and figures", (s.output_dir / "figures").string());
+  } else {
+    run_study_modules({"vertisim_report.py"}, s.output_dir);
+    clock.done("report", (s.output_dir / "report.md").string());
   }
   std::printf("study %s: %zu distances x %d days, %d clusters, %d of %zu plans solved; %s\n",
               s.name.c_str(), routes.size(), days, clusters.empty() ? 0 : clusters[0].k(), solved,

@@ -129,6 +129,9 @@ void write_study_database(const fs::path& file, const std::vector<StudyTable>& t
         if (sqlite3_step(stmt.get()) != SQLITE_DONE) db.fail(("insert into " + t.name).c_str());
         sqlite3_reset(stmt.get());
       }
+      for (std::size_t i = 0; i < t.indexes.size(); ++i)
+        db.exec("CREATE INDEX " + quoted(t.name + "_" + std::to_string(i)) + " ON " +
+                quoted(t.name) + " (" + t.indexes[i] + ")");
     }
     db.exec("COMMIT");
     db.close();

@@ -29,6 +29,8 @@ struct StudyTable {
   std::size_t rows = 0;
   // Fills `cells` (sized to the columns) with row `i`.
   std::function<void(std::size_t i, std::vector<Cell>& cells)> row;
+  // Indexes built after the rows, each a column list ("distance_mi, direction").
+  std::vector<std::string> indexes = {};
 };
 
 // A table from rows held in memory.

@@ -10,26 +10,16 @@
 #include <sstream>
 #include <string>
 
+#include "cli_runner.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
+using Result = cli_support::CliResult;
 
 Result vertisim(const std::string& arguments) {
-  const std::string command = std::string(VERTISIM_CLI) + " " + arguments + " 2>&1";
-  Result r;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buffer{};
-  std::size_t n = 0;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return cli_support::run_cli(VERTISIM_CLI, arguments);
 }
 
 const std::string kDefaultScenario = std::string(VERTISIM_SOURCE_DIR) + "/scenarios/monterey.yaml";

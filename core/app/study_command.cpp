@@ -608,73 +608,41 @@ int draw_study_figures(const fs::path& study_dir) {
   return 0;
 }
 
-int run_study(const GlobalOptions& global, const StudyOptions& options) {
-  const StudySpec s = study::load_study(options.file, options.overrides);
-  if (options.figures_only) return draw_study_figures(s.output_dir);
-  InterruptScope interrupt_scope;
-  g_interrupted.store(false);
-  const auto t_start = std::chrono::steady_clock::now();
-  std::vector<std::vector<Cell>> stage_rows;
-  StageClock clock(stage_rows);
-
-  const HostOptions host{global.plugin_paths, true};
-  const plugin::PluginCatalog catalog = open_catalog(host, &s.base);
-  // The wind, aircraft and charger of every stage; the wind's time 0 is the period's start.
-  ScenarioPlugins models = load_plugins(catalog, s.base);
-  const sdk::AircraftSpec aircraft =
-      models.aircraft.call("spec", [](const sdk::AircraftModel& a) { return a.spec(); });
-  const double usable_soc = 1.0 - aircraft.reserve_soc;
-  const int days = s.days(), slots = s.slots_per_day();
-  std::vector<std::string> ids;
-  for (const auto& v : s.base.network.vertiports) ids.push_back(v.id);
-  fs::create_directories(s.output_dir);
-  clock.done("setup", std::to_string(catalog.plugins().size()) + " plugins");
-
-  // 1. Flight tables.
-  std::vector<Route> routes = study_routes(s, catalog);
-  int flown = 0;
-  const std::vector<study::DistanceFlights> flights = flight_stage(s, routes, models, flown);
-  clock.done("flights", std::to_string(flown) + " flights flown, " +
-                            std::to_string(routes.size() * 2 * days * slots) + " in the table");
-
-  // Still-air reference flights (one per distance and direction).
-  std::vector<std::array<double, 2>> still_energy(routes.size());
-  {
-    flight::FlightTableSpec spec;
-    for (const auto& r : routes) spec.routes.push_back(r.route);
-    spec.departure_times_s = {0.0};
-    spec.passengers = s.passengers;
-    spec.threads = 1;
-    const study::StillAir still;
-    const flight::FlightTable t = flight::compute_flight_table(spec, still, *models.aircraft,
-                                                               read_profile(s.base.flight_profile));
-    for (std::size_t i = 0; i < routes.size(); ++i)
-      still_energy[i] = {t.rows[2 * i].energy_j, t.rows[2 * i + 1].energy_j};
-  }
-
-  // 2. Clustering.
-  std::vector<DistanceClusters> clusters(flights.size());
-  parallel_for(flights.size(), s.jobs, [&](std::size_t d) {
-    check_interrupt();
-    clusters[d] = cluster_days(s, flights[d], usable_soc);
-  });
-  clock.done("clustering", std::to_string(flights.size()) + " distances");
-
-  // The fixed demand: the demand plugin's realisation of the demand day. (Its scenario flies in
-  // still air: only the passengers are wanted here.)
-  std::vector<sdk::PassengerRequest> passengers;
-  {
-    const config::Scenario ds = calm_scenario(s, s.distances_m.front());
-    ScenarioPlugins dp = load_plugins(catalog, ds);
-    passengers = generate_passengers(ds, dp);
-  }
-
-  // 3. Plans: one per (distance, cluster), each in its own planner process.
+// What the stages of a study hand on to each other.
+struct Study {
+  Study(const StudySpec& spec, const plugin::PluginCatalog& plugins) : s(spec), catalog(plugins) {}
+  const StudySpec& s;
+  const plugin::PluginCatalog& catalog;
+  sdk::AircraftSpec aircraft;
+  std::vector<std::string> ids;  // vertiport ids, by index
+  std::vector<Route> routes;
+  std::vector<study::DistanceFlights> flights;
+  std::vector<std::array<double, 2>> still_energy;  // per distance: A→B, B→A in still air (J)
+  std::vector<DistanceClusters> clusters;
+  std::vector<sdk::PassengerRequest> passengers;  // the fixed demand of every cell
+  sdk::PlanningInputs demand_inputs;              // one cell's inputs: its flight demand f
   std::vector<CellPlan> cells;
+  int solved = 0;
+  std::vector<int> sample;  // day indices of the resilience runs
+  std::vector<std::vector<Cell>> validation_rows, cross_rows, resilience_rows, resilient_rows;
+};
+
+// 3. Plans: one per (distance, cluster), each in its own planner process.
+void plan_stage(Study& st) {
+  const StudySpec& s = st.s;
+  const plugin::PluginCatalog& catalog = st.catalog;
+  const sdk::AircraftSpec& aircraft = st.aircraft;
+  const double usable_soc = 1.0 - aircraft.reserve_soc;
+  const int slots = s.slots_per_day();
+  const std::vector<std::string>& ids = st.ids;
+  const std::vector<Route>& routes = st.routes;
+  const std::vector<DistanceClusters>& clusters = st.clusters;
+  const std::vector<sdk::PassengerRequest>& passengers = st.passengers;
+  std::vector<CellPlan>& cells = st.cells;
+  sdk::PlanningInputs& demand_inputs = st.demand_inputs;
+  int& solved = st.solved;
   std::vector<ProcessJob> jobs;
   std::vector<std::size_t> job_cells;
-  std::vector<int> demand_row;  // flight demand per (origin, destination, step), same everywhere
-  sdk::PlanningInputs demand_inputs;
   for (std::size_t d = 0; d < routes.size(); ++d) {
     sdk::ParamNode doc = study::cell_document(s, routes[d].distance_m, s.demand_day_unix_s);
     {
@@ -731,10 +699,7 @@ int run_study(const GlobalOptions& global, const StudyOptions& options) {
       };
       const sdk::PlanningInputs in =
           planning_inputs(cell_scenario, cp, passengers, centroid_flight);
-      if (demand_row.empty()) {
-        demand_row = in.flight_demand;
-        demand_inputs = in;
-      }
+      if (demand_inputs.flight_demand.empty()) demand_inputs = in;
       // A demanded flight that needs more levels than the battery has above the reserve cannot
       // be served by any plan.
       for (int i = 0; i < in.vertiports && cell.message.empty(); ++i)
@@ -828,7 +793,6 @@ int run_study(const GlobalOptions& global, const StudyOptions& options) {
     if (pool.interrupted()) throw Interrupted();
     for (std::size_t j = 0; j < results.size(); ++j) job_results[job_cells[j]] = results[j];
   }
-  int solved = 0;
   for (std::size_t i = 0; i < cells.size(); ++i) {
     CellPlan& cell = cells[i];
     if (cell.status == "infeasible") continue;
@@ -851,54 +815,23 @@ int run_study(const GlobalOptions& global, const StudyOptions& options) {
                                                    it->second.last_error_line;
     }
   }
-  clock.done("plans", std::to_string(jobs.size()) + " solved now, " + std::to_string(solved) +
-                          " of " + std::to_string(cells.size()) + " with a plan");
+}
 
-  // 4. Validation and cross-evaluation: every plan of a distance flown on the medoid day of
-  // every cluster, and on the sample days, each under its own winds.
-  const std::vector<int> sample = sample_days(days, s.validation.sample_days, s.validation.seed);
-  std::size_t total_runs = 0;
-  for (const auto& cell : cells)
-    if (cell.plan) {
-      const auto d = static_cast<std::size_t>(
-          std::find(s.distances_m.begin(), s.distances_m.end(), cell.distance_m) -
-          s.distances_m.begin());
-      total_runs += static_cast<std::size_t>(clusters[d].k()) + sample.size();
-    }
-  std::vector<Evaluation> evaluations(routes.size());
-  {
-    StageProgress progress("day runs", total_runs);
-    // Thousands of runs would each log their fleet, their plan and every aircraft that lands
-    // below the reserve: the runs log nowhere, and what fails is recorded in the database.
-    const auto study_log = spdlog::default_logger();
-    auto quiet = study_log->clone("runs");
-    quiet->set_level(spdlog::level::off);
-    spdlog::set_default_logger(quiet);
-    struct RestoreLogger {
-      std::shared_ptr<spdlog::logger> log;
-      ~RestoreLogger() { spdlog::set_default_logger(log); }
-    } restore{study_log};
-    parallel_for(routes.size(), s.jobs, [&](std::size_t d) {
-      std::vector<const CellPlan*> plans;
-      for (const auto& cell : cells)
-        if (cell.plan && cell.distance_m == routes[d].distance_m) plans.push_back(&cell);
-      evaluations[d] = evaluate_distance(s, catalog, routes[d].distance_m, clusters[d], plans,
-                                         sample, passengers, *models.wind, progress);
-    });
-  }
-  std::vector<std::vector<Cell>> validation_rows, cross_rows, resilience_rows, resilient_rows;
-  for (auto& e : evaluations) {
-    for (auto* part : {&e.validations, &e.cross, &e.resilience, &e.resilient}) {
-      auto& target = part == &e.validations  ? validation_rows
-                     : part == &e.cross      ? cross_rows
-                     : part == &e.resilience ? resilience_rows
-                                             : resilient_rows;
-      target.insert(target.end(), part->begin(), part->end());
-    }
-  }
-  clock.done("evaluation", std::to_string(total_runs) + " day runs");
-
-  // 5. Tables.
+// 5. The study's tables (docs/study.md lists them).
+std::vector<StudyTable> study_tables(const Study& st) {
+  const StudySpec& s = st.s;
+  const plugin::PluginCatalog& catalog = st.catalog;
+  const sdk::AircraftSpec& aircraft = st.aircraft;
+  const double usable_soc = 1.0 - aircraft.reserve_soc;
+  const int days = s.days(), slots = s.slots_per_day();
+  const std::vector<std::string>& ids = st.ids;
+  const auto& routes = st.routes;
+  const auto& flights = st.flights;
+  const auto& still_energy = st.still_energy;
+  const auto& clusters = st.clusters;
+  const auto& cells = st.cells;
+  const sdk::PlanningInputs& demand_inputs = st.demand_inputs;
+  const std::vector<int>& demand_row = demand_inputs.flight_demand;
   std::vector<StudyTable> tables;
   {
     const auto& vs = s.base.network.vertiports;
@@ -928,8 +861,8 @@ int run_study(const GlobalOptions& global, const StudyOptions& options) {
     kv("step_s", s.planning.step_s);
     kv("time_limit_s", s.planning.time_limit_s);
     kv("demand_day", day_text(s.demand_day_unix_s));
-    kv("passengers", static_cast<std::int64_t>(passengers.size()));
-    kv("sample_days", static_cast<std::int64_t>(sample.size()));
+    kv("passengers", static_cast<std::int64_t>(st.passengers.size()));
+    kv("sample_days", static_cast<std::int64_t>(st.sample.size()));
     kv("zero_spill_share", s.validation.zero_spill_share);
     kv("battery_kwh", aircraft.battery_capacity_j / kKwh);
     kv("reserve_soc", aircraft.reserve_soc);
@@ -1130,7 +1063,7 @@ int run_study(const GlobalOptions& global, const StudyOptions& options) {
                                     {"delay_max_s", "REAL"},
                                     {"energy_kwh", "REAL"},
                                     {"error", "TEXT"}},
-                                   std::move(validation_rows)));
+                                   st.validation_rows));
   tables.push_back(study::table_of("cross",
                                    {{"distance_mi", "REAL"},
                                     {"plan_cluster", "INTEGER"},
@@ -1138,7 +1071,7 @@ int run_study(const GlobalOptions& global, const StudyOptions& options) {
                                     {"day", "TEXT"},
                                     {"passengers", "INTEGER"},
                                     {"spill", "INTEGER"}},
-                                   std::move(cross_rows)));
+                                   st.cross_rows));
   tables.push_back(study::table_of("resilience",
                                    {{"distance_mi", "REAL"},
                                     {"plan_cluster", "INTEGER"},
@@ -1147,14 +1080,133 @@ int run_study(const GlobalOptions& global, const StudyOptions& options) {
                                     {"zero_spill_days", "INTEGER"},
                                     {"share", "REAL"},
                                     {"failed_days", "INTEGER"}},
-                                   std::move(resilience_rows)));
+                                   st.resilience_rows));
   tables.push_back(study::table_of("resilient_fleet",
                                    {{"distance_mi", "REAL"},
                                     {"fleet", "INTEGER"},
                                     {"plan_cluster", "INTEGER"},
                                     {"share", "REAL"},
                                     {"sample_days", "INTEGER"}},
-                                   std::move(resilient_rows)));
+                                   st.resilient_rows));
+  return tables;
+}
+
+// 4. Validation and cross-evaluation: every plan of a distance flown on the medoid day of every
+// cluster, and on the sample days, each under its own winds (`wind`: the study's, time 0 at the
+// period's start). Returns the number of day runs.
+std::size_t evaluation_stage(Study& st, const sdk::WindModel& wind) {
+  const StudySpec& s = st.s;
+  st.sample = sample_days(s.days(), s.validation.sample_days, s.validation.seed);
+  std::size_t total_runs = 0;
+  for (const auto& cell : st.cells)
+    if (cell.plan) {
+      const auto d = static_cast<std::size_t>(
+          std::find(s.distances_m.begin(), s.distances_m.end(), cell.distance_m) -
+          s.distances_m.begin());
+      total_runs += static_cast<std::size_t>(st.clusters[d].k()) + st.sample.size();
+    }
+  std::vector<Evaluation> evaluations(st.routes.size());
+  {
+    StageProgress progress("day runs", total_runs);
+    // Thousands of runs would each log their fleet, their plan and every aircraft that lands
+    // below the reserve: the runs log nowhere, and what fails is recorded in the database.
+    const auto study_log = spdlog::default_logger();
+    auto quiet = study_log->clone("runs");
+    quiet->set_level(spdlog::level::off);
+    spdlog::set_default_logger(quiet);
+    struct RestoreLogger {
+      std::shared_ptr<spdlog::logger> log;
+      ~RestoreLogger() { spdlog::set_default_logger(log); }
+    } restore{study_log};
+    parallel_for(st.routes.size(), s.jobs, [&](std::size_t d) {
+      std::vector<const CellPlan*> plans;
+      for (const auto& cell : st.cells)
+        if (cell.plan && cell.distance_m == st.routes[d].distance_m) plans.push_back(&cell);
+      evaluations[d] = evaluate_distance(s, st.catalog, st.routes[d].distance_m, st.clusters[d],
+                                         plans, st.sample, st.passengers, wind, progress);
+    });
+  }
+  const auto append = [](auto& to, const auto& from) {
+    to.insert(to.end(), from.begin(), from.end());
+  };
+  for (const auto& e : evaluations) {
+    append(st.validation_rows, e.validations);
+    append(st.cross_rows, e.cross);
+    append(st.resilience_rows, e.resilience);
+    append(st.resilient_rows, e.resilient);
+  }
+  return total_runs;
+}
+
+int run_study(const GlobalOptions& global, const StudyOptions& options) {
+  const StudySpec s = study::load_study(options.file, options.overrides);
+  if (options.figures_only) return draw_study_figures(s.output_dir);
+  InterruptScope interrupt_scope;
+  g_interrupted.store(false);
+  const auto t_start = std::chrono::steady_clock::now();
+  std::vector<std::vector<Cell>> stage_rows;
+  StageClock clock(stage_rows);
+
+  const HostOptions host{global.plugin_paths, true};
+  const plugin::PluginCatalog catalog = open_catalog(host, &s.base);
+  // The wind, aircraft and charger of every stage; the wind's time 0 is the period's start.
+  ScenarioPlugins models = load_plugins(catalog, s.base);
+  Study st{s, catalog};
+  st.aircraft = models.aircraft.call("spec", [](const sdk::AircraftModel& a) { return a.spec(); });
+  const double usable_soc = 1.0 - st.aircraft.reserve_soc;
+  const int days = s.days(), slots = s.slots_per_day();
+  for (const auto& v : s.base.network.vertiports) st.ids.push_back(v.id);
+  fs::create_directories(s.output_dir);
+  clock.done("setup", std::to_string(catalog.plugins().size()) + " plugins");
+
+  // 1. Flight tables.
+  std::vector<Route>& routes = st.routes;
+  routes = study_routes(s, catalog);
+  int flown = 0;
+  st.flights = flight_stage(s, routes, models, flown);
+  const std::vector<study::DistanceFlights>& flights = st.flights;
+  clock.done("flights", std::to_string(flown) + " flights flown, " +
+                            std::to_string(routes.size() * 2 * days * slots) + " in the table");
+
+  // Still-air reference flights (one per distance and direction).
+  st.still_energy.resize(routes.size());
+  {
+    flight::FlightTableSpec spec;
+    for (const auto& r : routes) spec.routes.push_back(r.route);
+    spec.departure_times_s = {0.0};
+    spec.passengers = s.passengers;
+    spec.threads = 1;
+    const study::StillAir still;
+    const flight::FlightTable t = flight::compute_flight_table(spec, still, *models.aircraft,
+                                                               read_profile(s.base.flight_profile));
+    for (std::size_t i = 0; i < routes.size(); ++i)
+      st.still_energy[i] = {t.rows[2 * i].energy_j, t.rows[2 * i + 1].energy_j};
+  }
+
+  // 2. Clustering.
+  st.clusters.resize(flights.size());
+  parallel_for(flights.size(), s.jobs, [&](std::size_t d) {
+    check_interrupt();
+    st.clusters[d] = cluster_days(s, flights[d], usable_soc);
+  });
+  clock.done("clustering", std::to_string(flights.size()) + " distances");
+
+  // The fixed demand: the demand plugin's realisation of the demand day. (Its scenario flies in
+  // still air: only the passengers are wanted here.)
+  {
+    const config::Scenario ds = calm_scenario(s, s.distances_m.front());
+    ScenarioPlugins dp = load_plugins(catalog, ds);
+    st.passengers = generate_passengers(ds, dp);
+  }
+
+  plan_stage(st);
+  clock.done("plans", std::to_string(st.cells.size()) + " cells, " + std::to_string(st.solved) +
+                          " with a plan");
+
+  const std::size_t runs = evaluation_stage(st, *models.wind);
+  clock.done("evaluation", std::to_string(runs) + " day runs");
+
+  std::vector<StudyTable> tables = study_tables(st);
   clock.done("tables", std::to_string(tables.size()) + " tables");
   const double total_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
@@ -1175,8 +1227,8 @@ int run_study(const GlobalOptions& global, const StudyOptions& options) {
     clock.done("report", (s.output_dir / "report.md").string());
   }
   std::printf("study %s: %zu distances x %d days, %d clusters, %d of %zu plans solved; %s\n",
-              s.name.c_str(), routes.size(), days, clusters.empty() ? 0 : clusters[0].k(), solved,
-              cells.size(), s.output_dir.string().c_str());
+              s.name.c_str(), routes.size(), days, st.clusters.empty() ? 0 : st.clusters[0].k(),
+              st.solved, st.cells.size(), s.output_dir.string().c_str());
   return 0;
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-// The seven-phase flight profile (paper §V-D, DESIGN.md §4).
+// The seven-phase flight profile (paper §V-D, docs/flight-model.md).
 //
 // Every phase but cruise is defined by its vertical speed V_v, its slope (vertical / horizontal
 // path ratio, e.g. 6.1 %) and its altitude change D_v; duration and horizontal distance are

@@ -128,6 +128,16 @@ TEST_F(StudyRun, ProducesTheDatabaseFiguresReportAndCsv) {
       ASSERT_TRUE(fs::exists(p)) << p;
       EXPECT_GT(fs::file_size(p), 2000u) << p;
     }
+  // Not blank: the pixels of every PNG vary (read with Debian's matplotlib).
+  std::string pngs;
+  for (const char* f : kFigures)
+    pngs += " " + (dir / "figures" / (std::string(f) + ".png")).string();
+  const auto check = cli_support::run_cli(
+      "/usr/bin/python3",
+      "-c 'import sys, matplotlib.image as m; bad = [f for f in sys.argv[1:] if "
+      "m.imread(f)[..., :3].std() < 0.01]; print(bad); sys.exit(1 if bad else 0)'" +
+          pngs);
+  EXPECT_EQ(check.exit_code, 0) << check.output;
   std::ifstream in(dir / "report.md");
   std::stringstream report;
   report << in.rdbuf();

@@ -130,6 +130,48 @@ class StageClock {
   std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
 };
 
+// A stage's progress: the terminal bar, and a log line about every 10 % with the ETA (for logs
+// and CI, where the bar is not drawn). Thread-safe.
+class StageProgress {
+ public:
+  // Logs to the logger that is the default when it is made.
+  StageProgress(std::string label, std::size_t total)
+      : label_(std::move(label)), total_(total), bar_(label_, total) {}
+  spdlog::logger& log() const { return *log_; }
+  ~StageProgress() { bar_.finish(); }
+  void step() {
+    const std::lock_guard lock(mutex_);
+    advance(done_ + 1);
+  }
+  // `done` of the total, for work that reports absolute counts (the flight table).
+  void set(std::size_t done) {
+    const std::lock_guard lock(mutex_);
+    advance(done);
+  }
+  void finish() { bar_.finish(); }
+
+ private:
+  void advance(std::size_t done) {
+    done_ = done;
+    bar_.update(done_);
+    const std::size_t tenth = total_ > 0 ? done_ * 10 / total_ : 10;
+    if (tenth != last_tenth_ && !bar_.enabled()) {
+      last_tenth_ = tenth;
+      const double elapsed =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+      const double eta = done_ > 0 ? elapsed * static_cast<double>(total_ - done_) / done_ : 0.0;
+      log_->info("study: {} {}/{} ({:.0f} s, ETA {:.0f} s)", label_, done_, total_, elapsed, eta);
+    }
+  }
+
+  std::mutex mutex_;
+  std::string label_;
+  std::size_t total_, done_ = 0, last_tenth_ = 0;
+  Progress bar_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  std::shared_ptr<spdlog::logger> log_ = spdlog::default_logger();
+};
+
 // ---- Flight tables ------------------------------------------------------------------------
 
 struct Route {
@@ -181,7 +223,7 @@ std::vector<study::DistanceFlights> flight_stage(const StudySpec& s, std::vector
   spec.passengers = s.passengers;
   spec.threads = 0;
   const std::size_t total = spec.routes.size() * 2 * spec.departure_times_s.size();
-  Progress progress("flights", total);
+  StageProgress progress("flights", total);
   const flight::ProfileSpec profile = read_profile(s.base.flight_profile);
   flight::FlightTable table;
   plugin::guarded_call(
@@ -189,7 +231,7 @@ std::vector<study::DistanceFlights> flight_stage(const StudySpec& s, std::vector
         table = flight::compute_flight_table(spec, *plugins.wind, *plugins.aircraft, profile,
                                              [&](std::size_t done, std::size_t) {
                                                check_interrupt();
-                                               progress.update(done);
+                                               progress.set(done);
                                              });
       });
   progress.finish();
@@ -442,38 +484,6 @@ std::string python_interpreter() {
   if (const char* env = std::getenv("VERTISIM_PYTHON")) return env;
   return fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
 }
-
-// A stage's progress: the terminal bar, and a log line about every 10 % with the ETA (for logs
-// and CI, where the bar is not drawn). Thread-safe.
-class StageProgress {
- public:
-  // Logs to the logger that is the default when it is made.
-  StageProgress(std::string label, std::size_t total)
-      : label_(std::move(label)), total_(total), bar_(label_, total) {}
-  spdlog::logger& log() const { return *log_; }
-  ~StageProgress() { bar_.finish(); }
-  void step() {
-    const std::lock_guard lock(mutex_);
-    ++done_;
-    bar_.update(done_);
-    const std::size_t tenth = total_ > 0 ? done_ * 10 / total_ : 10;
-    if (tenth != last_tenth_ && !bar_.enabled()) {
-      last_tenth_ = tenth;
-      const double elapsed =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-      const double eta = done_ > 0 ? elapsed * static_cast<double>(total_ - done_) / done_ : 0.0;
-      log_->info("study: {} {}/{} ({:.0f} s, ETA {:.0f} s)", label_, done_, total_, elapsed, eta);
-    }
-  }
-
- private:
-  std::mutex mutex_;
-  std::string label_;
-  std::size_t total_, done_ = 0, last_tenth_ = 0;
-  Progress bar_;
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
-  std::shared_ptr<spdlog::logger> log_ = spdlog::default_logger();
-};
 
 // body(i) for i in [0, n) on `threads` workers (0: every core); the first exception stops the
 // others from taking new work and is rethrown. Callers write results into slot i, so the order

@@ -1,6 +1,6 @@
 #pragma once
-// Airspace: en-route separation on one-way routes (DESIGN.md §4: waypoints 1 mile apart along the
-// great circle).
+// Airspace: en-route separation on one-way routes (docs/flight-model.md: waypoints 1 mile apart
+// along the great circle).
 //
 // Each directed vertiport pair (i, j) is a one-way route of its own (the reverse direction never
 // meets it). Its waypoint segments — w_k to w_{k+1}, `waypoint_spacing_m` apart from the origin —

@@ -1,6 +1,6 @@
 #pragma once
-// DaySimulation: one operating period of a vertiport network on the event kernel (paper §IV-A,
-// DESIGN.md §3–4).
+// DaySimulation: one operating period of a vertiport network on the event kernel (paper §IV-A;
+// docs/scenario-reference.md has its operations, airspace and planning keys).
 //
 // Passengers (passenger.hpp) arrive from the demand list, wait at their origin, board, fly and
 // deboard. Aircraft (aircraft_agent.hpp) move only on commands of the dispatch policy, which the

@@ -1,5 +1,5 @@
 #pragma once
-// Flight demand from passenger demand (paper §V-A, DESIGN.md §4): the flights that form when
+// Flight demand from passenger demand (paper §V-A, docs/optimizer.md): the flights that form when
 // passengers for one destination wait at one vertiport and a flight leaves as soon as `seats` of
 // them wait or the first of them has waited `max_wait_s` — with an unlimited fleet. The optimizer
 // reads its f_ij^t from aggregate_flight_demand(); dispatch.on_demand applies the same rule in

@@ -1,6 +1,6 @@
 #pragma once
 // A vertiport on the event kernel: its node-link layout reduced to what the day simulation
-// needs (DESIGN.md §4), and the kernel resources it is made of.
+// needs (docs/scenario-reference.md, `network`), and the kernel resources it is made of.
 //
 // Layout: FATO/TLOF pads, parking pads (`chargers` of them carry a charger) and the taxiways
 // between them, given as taxi times pad -> FATO and FATO -> pad. The counts come from the

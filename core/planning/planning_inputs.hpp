@@ -1,5 +1,5 @@
 #pragma once
-// Planning inputs of the fleet-size MILP (DESIGN.md §5): the day on a grid of time steps and
+// Planning inputs of the fleet-size MILP (docs/optimizer.md): the day on a grid of time steps and
 // SoC levels, built from the scenario's own models so that plan and simulation agree.
 //
 //   f_ij^t  flights demanded from i to j in step t (the flight-demand aggregation of the day's

@@ -1,6 +1,6 @@
 #pragma once
-// aircraft.lift_cruise: the paper's lift+cruise eVTOL power model (DESIGN.md §4, values of the
-// paper's Table II and the VertiSim code base it builds on).
+// aircraft.lift_cruise: the paper's lift+cruise eVTOL power model (docs/flight-model.md, values of
+// the paper's Table II and the VertiSim code base it builds on).
 //
 // W = m g (g = 9.80665 m/s²), A = MTOM / disk loading (fixed rotor disk area),
 // K = 1 / (4 C_D0 (L/D)²) with (L/D) = ld_climb, V = true airspeed, V_v = vertical speed.

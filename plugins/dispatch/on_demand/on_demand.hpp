@@ -1,6 +1,7 @@
 #pragma once
-// dispatch.on_demand: the paper's on-demand heuristic (§IV-A; DESIGN.md §4, "On-demand heuristic
-// dispatch"), acting only through the host-validated commands.
+// dispatch.on_demand: the paper's on-demand heuristic (§IV-A), acting only through the
+// host-validated commands. Its trip rule is the one network::form_flights applies for the
+// planner (core/network/flight_demand.hpp).
 //
 // Trips. Passengers waiting at origin o for destination d form a trip when `seats` of them wait
 // or the first of them has waited `max_wait` (the rule of network::form_flights; a wake_at()

@@ -1,6 +1,6 @@
 #pragma once
 // dispatch.optimized: the system manager of the paper's simulation-optimization loop (§IV-C;
-// DESIGN.md §5). It asks the host for a fleet plan (needs_plan(): the host solves it with the
+// docs/plugins.md). It asks the host for a fleet plan (needs_plan(): the host solves it with the
 // planner plugin, or reads `planning.plan`, and places the plan's fleet), then flies it.
 //
 // Tasks. Every planned flight (origin, destination, step t, level k) and charge session

@@ -1,7 +1,8 @@
 #pragma once
 // The fleet-size and charging MILP of the paper (§IV-B, eq. 2–6) with the two fixes of
-// DESIGN.md §5, built in memory and solved in process by CBC/CLP. A plain library: no plugin
-// machinery is needed to call solve_fleet_milp(); planner_plugin.hpp wraps it as a FleetPlanner.
+// docs/optimizer.md §2, built in memory and solved in process by CBC/CLP. A plain library: no
+// plugin machinery is needed to call solve_fleet_milp(); planner_plugin.hpp wraps it as a
+// FleetPlanner.
 //
 // Model (docs/optimizer.md has the full statement). Steps t in [0, S) form a periodic day: every
 // time index is taken modulo S, so the state after step S-1 is the state at step 0.

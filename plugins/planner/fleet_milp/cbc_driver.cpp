@@ -1,0 +1,197 @@
+#include "cbc_driver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <system_error>
+#include <type_traits>
+#include <utility>
+
+#include "CbcModel.hpp"
+#include "CbcSolver.hpp"
+#include "ClpSimplex.hpp"
+#include "ClpSolve.hpp"
+#include "CoinPackedMatrix.hpp"
+#include "deadline.hpp"
+#include "text.hpp"
+
+namespace vertisim::plugins::planner {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+static_assert(std::is_same_v<ColumnStart, CoinBigIndex>);
+
+// Passed to CbcMain1; it needs a function pointer.
+int cbc_callback(CbcModel*, int) {
+  return 0;
+}
+
+}  // namespace
+
+std::mutex& cbc_mutex() {
+  static std::mutex m;
+  return m;
+}
+
+void initial_lp(OsiClpSolverInterface& solver, double seconds) {
+  solver.getModelPtr()->setMaximumSeconds(std::max(0.01, seconds));
+  ClpSolve options;
+  options.setSolveType(ClpSolve::usePrimal);
+  options.setPresolveType(ClpSolve::presolveOn);
+  solver.setSolveOptions(options);
+  solver.initialSolve();
+}
+
+void resolve_lp(OsiClpSolverInterface& solver, double seconds, bool dual) {
+  solver.getModelPtr()->setMaximumSeconds(std::max(0.01, seconds));
+  solver.setHintParam(OsiDoDualInResolve, dual, OsiHintDo);
+  solver.resolve();
+}
+
+CbcOutcome run_cbc(OsiClpSolverInterface& solver, CbcLogHandler& handler, const MilpOptions& opt,
+                   double seconds, double increment, double cutoff) {
+  // CBC starts with an initial solve of the LP handed over: from the basis already there
+  // (the caller solved it), not from scratch after a presolve.
+  solver.setHintParam(OsiDoPresolveInInitial, false, OsiHintDo);
+  // CBC's -sec governs its search; its LP solves before that (after preprocessing) stop at the
+  // solver's own limit, which the copy below inherits. A root LP stopped this way gives CBC no
+  // bound (stage_of drops what it reports then).
+  solver.getModelPtr()->setMaximumSeconds(std::max(0.01, seconds));
+  CbcModel model(solver);
+  model.passInMessageHandler(&handler);
+  model.solver()->passInMessageHandler(&handler);
+  CbcSolverUsefulData data;
+  data.useSignalHandler_ = false;
+  CbcMain0(model, data);
+  model.passInMessageHandler(&handler);
+  model.solver()->passInMessageHandler(&handler);
+
+  std::vector<std::string> args = {"vertisim_planner"};
+  auto arg = [&](std::string k, std::string v) {
+    args.push_back(std::move(k));
+    args.push_back(std::move(v));
+  };
+  const int level = std::clamp(opt.log_level, 0, 4);
+  arg("-log", std::to_string(level));
+  arg("-slog", std::to_string(level > 1 ? level - 1 : 0));
+  arg("-timeMode", "elapsed");
+  arg("-sec", fmt("%.3f", std::max(0.01, seconds)));
+  arg("-ratio", fmt("%.9g", std::max(0.0, opt.relative_gap)));
+  if (opt.threads > 1) arg("-threads", std::to_string(opt.threads));
+  if (opt.seed != 0) {
+    const auto s = static_cast<int>(opt.seed % 2147483646ULL) + 1;
+    arg("-randomCbcSeed", std::to_string(s));
+    arg("-randomSeed", std::to_string(s));
+  }
+  if (increment > 0.0) arg("-increment", fmt("%.12g", increment));
+  if (std::isfinite(cutoff)) arg("-cutoff", fmt("%.12g", cutoff));
+  args.push_back("-solve");
+  args.push_back("-quit");
+  std::vector<const char*> argv;
+  for (const std::string& a : args) argv.push_back(a.c_str());
+  CbcMain1(static_cast<int>(argv.size()), argv.data(), model, cbc_callback, data);
+
+  CbcOutcome r;
+  r.time_limit = model.isSecondsLimitReached();
+  r.proven_infeasible = model.isProvenInfeasible();
+  r.finished = model.status() == 0 && !r.time_limit;
+  if (model.bestSolution() != nullptr && model.getObjValue() < 1e40) {
+    r.has_solution = true;
+    r.solution.assign(model.bestSolution(), model.bestSolution() + solver.getNumCols());
+    r.objective = model.getObjValue();
+  }
+  r.bound = model.getBestPossibleObjValue();
+  return r;
+}
+
+Stage stage_of(const CbcOutcome& r, double plausible) {
+  Stage st;
+  st.finished = r.finished;
+  st.bound = std::abs(r.bound) < plausible ? r.bound : -kInf;
+  if (r.has_solution)
+    st.kind = Stage::solution;
+  else if (r.proven_infeasible && !r.time_limit)
+    st.kind = Stage::infeasible;
+  else
+    st.kind = r.time_limit ? Stage::no_solution_time : Stage::no_solution_other;
+  return st;
+}
+
+bool write_model(OsiClpSolverInterface& solver, const std::vector<int>& integers,
+                 const std::string& file) {
+  const std::string written = file + ".part";
+  std::error_code ec;
+  std::filesystem::remove(written, ec);
+  // ClpModel's writer, uncompressed, to exactly this name (the Osi one may append ".gz"), on a
+  // copy that is told which columns are integer (the solver keeps that on the Osi side).
+  try {
+    ClpSimplex copy(*solver.getModelPtr());
+    for (int c : integers) copy.setInteger(c);
+    if (copy.writeMps(written.c_str(), 0, 2, 1.0) != 0) return false;
+  } catch (...) {  // CoinMpsIO throws CoinError when it cannot open the file
+    return false;
+  }
+  if (!std::filesystem::exists(written, ec)) return false;
+  std::filesystem::rename(written, file, ec);
+  if (ec) std::filesystem::remove(written, ec);
+  return !ec;
+}
+
+void load_arc_model(const sdk::PlanningInputs& in, const MilpOptions& opt, CbcLogHandler& handler,
+                    ArcModel& a, MilpReport& rep, const sdk::Log& log) {
+  const Clock::time_point b0 = Clock::now();
+  a.bm = build_model(in, opt);
+  ColumnModel& m = a.bm.m;
+  rep.charge_columns_removed = a.bm.charge_columns_removed;
+  rep.plan.rows = m.rows();
+  rep.plan.columns = m.columns();
+  rep.plan.integer_columns = static_cast<std::int64_t>(m.integers.size());
+  a.solver.passInMessageHandler(&handler);
+  a.solver.getModelPtr()->passInMessageHandler(&handler);
+  {
+    CoinPackedMatrix matrix(true, m.rows(), m.columns(), static_cast<CoinBigIndex>(m.index.size()),
+                            m.value.data(), m.index.data(), m.start.data(), nullptr);
+    a.solver.loadProblem(matrix, m.collb.data(), m.colub.data(), m.obj.data(), m.rowlb.data(),
+                         m.rowub.data());
+  }
+  a.solver.setInteger(m.integers.data(), static_cast<int>(m.integers.size()));
+  rep.build_s += seconds_since(b0);
+  if (log.enabled(sdk::LogLevel::info))
+    log.info("planner: " + std::string(to_string(opt.formulation)) + " MILP, " +
+             std::to_string(in.vertiports) + " vertiports x " + std::to_string(in.steps) +
+             " steps x " + std::to_string(in.soc_levels + 1) +
+             " levels: " + std::to_string(m.rows()) + " rows, " + std::to_string(m.columns()) +
+             " columns (" + std::to_string(m.integers.size()) + " integer), " +
+             std::to_string(a.bm.charge_columns_removed) +
+             " dominated charge sessions removed; built in " + fmt("%.3f s", rep.build_s));
+}
+
+Schedule arc_schedule(const ColumnModel& m, const std::vector<double>& x) {
+  Schedule s;
+  for (int c = 0; c < m.columns(); ++c) {
+    const ColInfo& ci = m.info[static_cast<std::size_t>(c)];
+    if (ci.kind != ColKind::flight && ci.kind != ColKind::charge) continue;
+    const long long v = std::llround(x[static_cast<std::size_t>(c)]);
+    if (v <= 0) continue;
+    if (ci.kind == ColKind::flight)
+      s.flights.push_back({ci.a, ci.b, ci.t, ci.c, static_cast<int>(v)});
+    else
+      s.charges.push_back({ci.a, ci.t, ci.b, ci.c, static_cast<int>(v)});
+  }
+  return s;
+}
+
+Stage run_arc_cbc(ArcModel& a, const MilpOptions& opt, CbcLogHandler& handler, double seconds,
+                  double increment, double cutoff, MilpReport& rep) {
+  const Clock::time_point mip0 = Clock::now();
+  // The LP handed over was just optimised: a bound far beyond its value is not believable.
+  const double plausible =
+      a.solver.isProvenOptimal() ? 1e3 * std::max(1e3, std::abs(a.solver.getObjValue())) : 1e9;
+  const CbcOutcome r = run_cbc(a.solver, handler, opt, seconds, increment, cutoff);
+  rep.mip_s += seconds_since(mip0);
+  Stage st = stage_of(r, plausible);
+  if (st.kind == Stage::solution) st.schedule = arc_schedule(a.bm.m, r.solution);
+  return st;
+}
+
+}  // namespace vertisim::plugins::planner

@@ -20,6 +20,37 @@ int PlanningInputs::charge_steps(int from_level, int to_level) const {
   return std::max(1, static_cast<int>(std::ceil(q - 1e-9 * std::max(1.0, q))));
 }
 
+namespace {
+
+ArcEnd ending(const PlanningInputs& in, int vertiport, int level, int start, int length) {
+  ArcEnd e;
+  e.vertiport = vertiport;
+  e.soc_level = level;
+  e.length = length;
+  e.end_step = start + length;
+  if (in.steps > 0) {
+    const int r = e.end_step % in.steps;
+    e.step = r < 0 ? r + in.steps : r;
+  } else {
+    e.step = e.end_step;
+  }
+  e.crosses_day_end = e.end_step >= in.steps;
+  return e;
+}
+
+}  // namespace
+
+ArcEnd arc_end(const PlanningInputs& in, const PlannedFlight& f) {
+  const std::size_t q = in.index(f.origin, f.destination, f.departure_step);
+  return ending(in, f.destination, std::max(0, f.soc_level - in.flight_levels[q]), f.departure_step,
+                in.flight_steps[q]);
+}
+
+ArcEnd arc_end(const PlanningInputs& in, const PlannedCharge& c) {
+  return ending(in, c.vertiport, c.to_level, c.start_step,
+                std::max(in.charge_steps(c.from_level, c.to_level), 1));
+}
+
 std::vector<StartingAircraft> fleet_at_start(const RunPlan& run) {
   const PlanningInputs& in = run.inputs;
   const Plan& plan = run.plan;
@@ -29,17 +60,16 @@ std::vector<StartingAircraft> fleet_at_start(const RunPlan& run) {
     for (int n = 0; n < plan.initial_idle[q]; ++n)
       fleet.push_back({static_cast<int>(q) / levels, static_cast<int>(q) % levels, 0});
   for (const auto& f : plan.flights) {
-    const std::size_t q = in.index(f.origin, f.destination, f.departure_step);
-    const int end = f.departure_step + in.flight_steps[q];
-    if (end < in.steps) continue;
-    const int level = std::max(0, f.soc_level - in.flight_levels[q]);
-    for (int n = 0; n < f.count; ++n) fleet.push_back({f.destination, level, end - in.steps});
+    const ArcEnd e = arc_end(in, f);
+    if (!e.crosses_day_end) continue;
+    for (int n = 0; n < f.count; ++n)
+      fleet.push_back({e.vertiport, e.soc_level, e.end_step - in.steps});
   }
   for (const auto& c : plan.charges) {
-    const int d = in.charge_steps(c.from_level, c.to_level);
-    const int end = c.start_step + std::max(d, 1);
-    if (end < in.steps) continue;
-    for (int n = 0; n < c.count; ++n) fleet.push_back({c.vertiport, c.to_level, end - in.steps});
+    const ArcEnd e = arc_end(in, c);
+    if (!e.crosses_day_end) continue;
+    for (int n = 0; n < c.count; ++n)
+      fleet.push_back({e.vertiport, e.soc_level, e.end_step - in.steps});
   }
   return fleet;
 }

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "planning/plan_file.hpp"
@@ -75,6 +76,34 @@ TEST(PlanFile, FleetAtStartCountsIdleAircraftAndArcsAcrossTheCut) {
   EXPECT_EQ(fleet[2].vertiport, 1);  // the B charge of step 5 ends in step 11 = next day's 1
   EXPECT_EQ(fleet[2].soc_level, 4);
   EXPECT_EQ(fleet[2].available_step, 1);
+}
+
+// sdk::arc_end: where each arc of the small plan ends, wrapped into the day or not.
+TEST(PlanFile, ArcEndsAreWhereTheFlowsAndTheStartingFleetPutThem) {
+  const sdk::RunPlan run = small_plan();
+  const sdk::ArcEnd out = sdk::arc_end(run.inputs, run.plan.flights[0]);
+  EXPECT_EQ(out.vertiport, 1);
+  EXPECT_EQ(out.soc_level, 2);
+  EXPECT_EQ(out.length, 3);
+  EXPECT_EQ(out.end_step, 5);
+  EXPECT_EQ(out.step, 5);
+  EXPECT_FALSE(out.crosses_day_end);
+  const sdk::ArcEnd back = sdk::arc_end(run.inputs, run.plan.flights[1]);
+  EXPECT_EQ(back.vertiport, 0);
+  EXPECT_EQ(back.soc_level, 0);
+  EXPECT_EQ(back.end_step, 11);
+  EXPECT_EQ(back.step, 1);
+  EXPECT_TRUE(back.crosses_day_end);
+  const sdk::ArcEnd charge = sdk::arc_end(run.inputs, run.plan.charges[0]);
+  EXPECT_EQ(charge.vertiport, 1);
+  EXPECT_EQ(charge.soc_level, 4);
+  EXPECT_EQ(charge.length, 6);
+  EXPECT_EQ(charge.step, 1);
+  EXPECT_TRUE(charge.crosses_day_end);
+  // An unreachable target still lasts one step (charge_steps() is negative there).
+  sdk::RunPlan broken = small_plan();
+  broken.inputs.charge_time_s[3] = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(sdk::arc_end(broken.inputs, broken.plan.charges[0]).length, 1);
 }
 
 TEST(PlanFile, TheFullLevelIsExactlyAFullBattery) {

@@ -108,12 +108,11 @@ void OptimizedDispatch::assign_rotations(const sdk::RunPlan& run, const sdk::Net
     }
     t.aircraft = best;
     Token& k = token[static_cast<std::size_t>(best)];
-    if (t.flight) {
-      const std::size_t q = in.index(t.vertiport, t.destination, step);
-      k = {t.destination, std::max(0, k.level - in.flight_levels[q]), step + in.flight_steps[q]};
-    } else {
-      k = {t.vertiport, t.to_level, step + std::max(1, in.charge_steps(t.level, t.to_level))};
-    }
+    // The aircraft flies from its own level; a session ends at its target level.
+    const sdk::ArcEnd e =
+        t.flight ? sdk::arc_end(in, sdk::PlannedFlight{t.vertiport, t.destination, step, k.level})
+                 : sdk::arc_end(in, sdk::PlannedCharge{t.vertiport, step, t.level, t.to_level});
+    k = {e.vertiport, e.soc_level, e.end_step};
   }
   if (unassigned_ > 0 && log_.enabled(sdk::LogLevel::warn)) {
     log_.warn(std::to_string(unassigned_) +

@@ -54,20 +54,19 @@ Flows compute_flows(const sdk::PlanningInputs& in, const sdk::Plan& plan,
       continue;
     }
     const std::size_t ix = in.index(p.origin, p.destination, p.departure_step);
-    const int tau = in.flight_steps[ix];
     const int kappa = in.flight_levels[ix];
     if (p.soc_level == 0) problem(what + ": departs at level 0 (the reserve)");
     if (p.soc_level < kappa)
       problem(what + ": uses " + std::to_string(kappa) + " levels and would land " +
               std::to_string(kappa - p.soc_level) + " level(s) below the reserve");
+    const sdk::ArcEnd end = sdk::arc_end(in, p);
     f.out[f.node(p.origin, p.soc_level, p.departure_step)] += p.count;
-    f.in[f.node(p.destination, std::max(0, p.soc_level - kappa),
-                wrap(static_cast<long long>(p.departure_step) + tau, f.S))] += p.count;
+    f.in[f.node(end.vertiport, end.soc_level, end.step)] += p.count;
     f.served[ix] += p.count;
     f.flights += p.count;
     ground(p.origin, p.departure_step) += p.count;
-    ground(p.destination, static_cast<long long>(p.departure_step) + tau - 1) += p.count;
-    span(p.departure_step, tau, p.count);
+    ground(end.vertiport, static_cast<long long>(end.end_step) - 1) += p.count;  // landing
+    span(p.departure_step, end.length, p.count);
   }
   for (const sdk::PlannedCharge& c : plan.charges) {
     const std::string what = "charge at " + std::to_string(c.vertiport) + " step " +
@@ -88,9 +87,9 @@ Flows compute_flows(const sdk::PlanningInputs& in, const sdk::Plan& plan,
       continue;
     }
     if (!charging_allowed(in, c.vertiport)) problem(what + ": vertiport has no charger");
+    const sdk::ArcEnd end = sdk::arc_end(in, c);  // end.length == d (>= 1)
     f.out[f.node(c.vertiport, c.from_level, c.start_step)] += c.count;
-    f.in[f.node(c.vertiport, c.to_level, wrap(static_cast<long long>(c.start_step) + d, f.S))] +=
-        c.count;
+    f.in[f.node(end.vertiport, end.soc_level, end.step)] += c.count;
     for (int s = 0; s < d; ++s) {
       f.occupancy[static_cast<std::size_t>(c.vertiport) * static_cast<std::size_t>(f.S) +
                   static_cast<std::size_t>(wrap(static_cast<long long>(c.start_step) + s, f.S))] +=

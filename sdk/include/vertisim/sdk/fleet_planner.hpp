@@ -104,6 +104,24 @@ struct Plan {
   std::int64_t integer_columns = 0;
 };
 
+// Where a planned arc (a flight or a charge session) ends on the periodic day of `inputs`: the
+// one definition the planner, the host and plan-driven dispatch share.
+struct ArcEnd {
+  int vertiport = 0;  // where the aircraft is when the arc ends (a flight's destination)
+  int soc_level = 0;  // its level then: a flight's level minus κ (at least 0), a session's target
+  int length = 0;     // steps the arc lasts: τ_ij^t, or the session's charge_steps() (at least 1)
+  int end_step = 0;   // start step + length, not wrapped: the aircraft is free from this step on
+  int step = 0;       // end_step wrapped into the day, in [0, steps)
+  bool crosses_day_end = false;  // end_step >= steps: the arc spans the cut before step 0
+};
+// A flight departing in step f.departure_step (in [0, steps)) at level f.soc_level; τ and κ of
+// its (origin, destination, step). f.count is not read.
+ArcEnd arc_end(const PlanningInputs& inputs, const PlannedFlight& f);
+// A session starting in step c.start_step from c.from_level to c.to_level; its length is
+// inputs.charge_steps(), or 1 when that is negative (an unreachable target). c.count is not
+// read.
+ArcEnd arc_end(const PlanningInputs& inputs, const PlannedCharge& c);
+
 // A plan together with the grid it was made on: what a plan-driven dispatch policy reads
 // (NetworkView::plan()). Step t starts at t * inputs.step_s seconds after the scenario start.
 struct RunPlan {

@@ -14,6 +14,7 @@
 #include "network/engine_flights.hpp"
 #include "network/flight_demand.hpp"
 #include "planning/plan_file.hpp"
+#include "planning/plan_profile.hpp"
 #include "planning/planning_inputs.hpp"
 #include "vertisim/sdk/atomic_file.hpp"
 
@@ -93,6 +94,84 @@ int plan_inputs_command(const GlobalOptions& global, const ScenarioOptions& scen
   return 0;
 }
 
+namespace {
+
+// A limit as printed: "12" or "unlimited" (a negative count in the planning inputs).
+std::string limit(const std::vector<int>& limits, std::size_t i) {
+  return i < limits.size() && limits[i] >= 0 ? std::to_string(limits[i]) : "unlimited";
+}
+
+std::string clock_of(const sdk::PlanningInputs& in, int step) {
+  const auto s = static_cast<long long>(std::llround(step * in.step_s));
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "%02lld:%02lld", s / 3600 % 100, s / 60 % 60);
+  return buf;
+}
+
+// Per vertiport: the aircraft starting the day there and the peak use of chargers and pads; per
+// ordered pair: flights planned / demanded.
+void print_profile(const planning::PlanProfile& p, const sdk::PlanningInputs& in,
+                   const std::vector<sdk::VertiportInfo>& ids) {
+  const auto V = static_cast<std::size_t>(p.vertiports);
+  if (V == 0 || p.charger_peak.size() != V) return;
+  std::printf("  %-10s %8s %18s %18s\n", "vertiport", "at start", "chargers peak",
+              "on ground peak");
+  for (std::size_t i = 0; i < V; ++i) {
+    const std::string chargers = std::to_string(p.charger_peak[i]) + "/" + limit(in.chargers, i) +
+                                 " " + clock_of(in, p.charger_peak_step[i]);
+    const std::string ground = std::to_string(p.ground_peak[i]) + "/" + limit(in.parking_pads, i) +
+                               " " + clock_of(in, p.ground_peak_step[i]);
+    std::printf("  %-10s %8d %18s %18s\n", ids[i].id.c_str(), p.fleet_at_start[i], chargers.c_str(),
+                ground.c_str());
+  }
+  std::printf("  flights planned/demanded (row: from, column: to)\n  %-10s", "");
+  for (std::size_t j = 0; j < V; ++j) std::printf(" %9s", ids[j].id.c_str());
+  std::printf("\n");
+  for (std::size_t i = 0; i < V; ++i) {
+    std::printf("  %-10s", ids[i].id.c_str());
+    for (std::size_t j = 0; j < V; ++j) {
+      const std::string cell = i == j ? "-"
+                                      : std::to_string(p.flights_planned[i * V + j]) + "/" +
+                                            std::to_string(p.flights_demanded[i * V + j]);
+      std::printf(" %9s", cell.c_str());
+    }
+    std::printf("\n");
+  }
+}
+
+void write_profile_json(std::ostream& o, const planning::PlanProfile& p,
+                        const sdk::PlanningInputs& in, const std::vector<sdk::VertiportInfo>& ids) {
+  const auto V = static_cast<std::size_t>(p.vertiports);
+  if (V == 0 || p.charger_peak.size() != V) return;
+  auto limit_json = [](const std::vector<int>& limits, std::size_t i) {
+    return i < limits.size() && limits[i] >= 0 ? std::to_string(limits[i]) : std::string("null");
+  };
+  o << ",\n  \"vertiports\": [";
+  for (std::size_t i = 0; i < V; ++i)
+    o << (i ? "," : "") << "\n    {\"id\": " << json_string(ids[i].id)
+      << ", \"fleet_at_start\": " << p.fleet_at_start[i]
+      << ", \"charger_peak\": " << p.charger_peak[i]
+      << ", \"charger_peak_s\": " << p.charger_peak_step[i] * in.step_s
+      << ", \"chargers\": " << limit_json(in.chargers, i)
+      << ", \"ground_peak\": " << p.ground_peak[i]
+      << ", \"ground_peak_s\": " << p.ground_peak_step[i] * in.step_s
+      << ", \"parking_pads\": " << limit_json(in.parking_pads, i) << "}";
+  o << "\n  ],\n  \"flights_by_pair\": [";
+  bool first = true;
+  for (std::size_t i = 0; i < V; ++i)
+    for (std::size_t j = 0; j < V; ++j) {
+      if (i == j) continue;
+      o << (first ? "" : ",") << "\n    {\"from\": " << json_string(ids[i].id)
+        << ", \"to\": " << json_string(ids[j].id)
+        << ", \"planned\": " << p.flights_planned[i * V + j]
+        << ", \"demanded\": " << p.flights_demanded[i * V + j] << "}";
+      first = false;
+    }
+  o << "\n  ]";
+}
+
+}  // namespace
+
 int plan_command(const GlobalOptions& global, const ScenarioOptions& scenario_options,
                  const PlanOptions& options) {
   config::Scenario scenario = load_with(scenario_options, options);
@@ -126,12 +205,17 @@ int plan_command(const GlobalOptions& global, const ScenarioOptions& scenario_op
       plan.relative_gap, plan.solve_s);
   if (!plan.message.empty()) std::printf("  %s\n", plan.message.c_str());
 
+  const auto& ids = scenario.network.vertiports;
+  const bool solved =
+      plan.status == sdk::PlanStatus::optimal || plan.status == sdk::PlanStatus::feasible;
+  const planning::PlanProfile profile = planning::plan_profile(run);
+  if (solved) print_profile(profile, in, ids);
+
   const fs::path dir = options.output.empty() ? scenario.output_dir / "plan" : options.output;
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec)
     throw std::runtime_error("cannot create output folder '" + dir.string() + "': " + ec.message());
-  const auto& ids = scenario.network.vertiports;
   auto soc = [&](int level) { return in.reserve_soc + level * in.level_soc; };
   publish(dir / "flight_schedule.csv", [&](std::ostream& o) {
     o << "origin,destination,departure_step,departure_s,soc_level,soc,count\n";
@@ -152,8 +236,6 @@ int plan_command(const GlobalOptions& global, const ScenarioOptions& scenario_op
   });
   std::vector<std::string> names;
   for (const auto& v : ids) names.push_back(v.id);
-  const bool solved =
-      plan.status == sdk::PlanStatus::optimal || plan.status == sdk::PlanStatus::feasible;
   // Only a plan that can be flown becomes a plan file (planning.plan of a run reads it).
   if (solved)
     publish(dir / "plan.json", [&](std::ostream& o) { planning::write_plan_json(run, names, o); });
@@ -168,7 +250,9 @@ int plan_command(const GlobalOptions& global, const ScenarioOptions& scenario_op
       << ",\n  \"columns\": " << plan.columns
       << ",\n  \"integer_columns\": " << plan.integer_columns << ",\n  \"steps\": " << in.steps
       << ",\n  \"step_s\": " << in.step_s << ",\n  \"soc_levels\": " << in.soc_levels
-      << ",\n  \"message\": " << json_string(plan.message) << "\n}\n";
+      << ",\n  \"message\": " << json_string(plan.message);
+    if (solved) write_profile_json(o, profile, in, ids);
+    o << "\n}\n";
   });
   std::printf("schedules in %s\n", dir.string().c_str());
   return solved ? 0 : 1;

@@ -1,3 +1,3 @@
-add_executable(planning_test planning_inputs_test.cpp plan_file_test.cpp)
+add_executable(planning_test planning_inputs_test.cpp plan_file_test.cpp plan_profile_test.cpp)
 target_link_libraries(planning_test PRIVATE vertisim_planning GTest::gtest_main)
 gtest_discover_tests(planning_test)

@@ -122,6 +122,21 @@ ArcEnd arc_end(const PlanningInputs& inputs, const PlannedFlight& f);
 // read.
 ArcEnd arc_end(const PlanningInputs& inputs, const PlannedCharge& c);
 
+// What a plan keeps busy at each vertiport in each step, counted as the planner's charger and
+// parking limits count it (docs/optimizer.md §1). Indexed i * steps + t.
+struct PlanOccupancy {
+  int steps = 0;
+  std::vector<int> charging;  // charge sessions in progress during step t
+  // Aircraft on the ground during step t: idle through the step (Plan::initial_idle carried
+  // along the day), charging, boarding a departure of step t, or landing for an arrival at
+  // step t + 1. Conservative: a pad that serves a departure early in the step and an arrival
+  // late in it counts twice.
+  std::vector<int> ground;
+};
+// Records outside the grid (a vertiport, step or level out of range) are skipped; verify the
+// plan first to have them reported.
+PlanOccupancy plan_occupancy(const PlanningInputs& inputs, const Plan& plan);
+
 // A plan together with the grid it was made on: what a plan-driven dispatch policy reads
 // (NetworkView::plan()). Step t starts at t * inputs.step_s seconds after the scenario start.
 struct RunPlan {

@@ -289,6 +289,46 @@ TEST(Cli, ThePaperScenarioIsPlannedOptimallyAndFlownWithZeroSpill) {
       << run.output;
 }
 
+// The shipped five-vertiport network on its own grid (15-min steps, 8 levels, charger and
+// parking limits that bind at every vertiport): the plan is proven optimal (36 aircraft, about
+// 50 s, docs/performance.md), `vertisim plan` reports it per vertiport and per pair, and the run
+// that flies it serves every passenger on all 20 directions with that fleet.
+TEST(Cli, TheFiveVertiportNetworkIsPlannedOptimallyAndFlownWithZeroSpill) {
+  const std::string scenario = std::string(VERTISIM_SOURCE_DIR) + "/scenarios/bay-area-5.yaml";
+  const TempFolder folder("bay-area-5");
+  const std::string plan_dir = (folder.path() / "plan").string();
+  const Result plan = vertisim("plan " + scenario + " -o " + plan_dir);
+  ASSERT_EQ(plan.exit_code, 0) << plan.output;
+  EXPECT_EQ(plan_fleet(plan.output), 36) << plan.output;
+  for (const char* line :
+       {"flights planned/demanded", "  SFO ", "  SJC ", "  LVK ", "  SCZ ", "  MRY "})
+    EXPECT_NE(plan.output.find(line), std::string::npos) << line << "\n" << plan.output;
+  // Santa Cruz, the small site, uses all of its 3 chargers and 6 pads at some step (its line in
+  // the vertiport table, which comes before the flights table).
+  const auto scz = plan.output.find("\n  SCZ ");
+  ASSERT_NE(scz, std::string::npos) << plan.output;
+  const std::string scz_line = plan.output.substr(scz, plan.output.find('\n', scz + 1) - scz);
+  EXPECT_NE(scz_line.find(" 3/3 "), std::string::npos) << scz_line;
+  EXPECT_NE(scz_line.find(" 6/6 "), std::string::npos) << scz_line;
+  const std::string summary = read(fs::path(plan_dir) / "plan_summary.json");
+  std::size_t pairs = 0;
+  for (auto at = summary.find("\"from\": "); at != std::string::npos;
+       at = summary.find("\"from\": ", at + 1))
+    ++pairs;
+  EXPECT_EQ(pairs, 20u) << summary;
+
+  const Result run = vertisim("run " + scenario + kOptimized + " --set planning.plan=" + plan_dir +
+                              " --no-outputs");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_EQ(summary_value(run.output, "fleet.size"), 36.0) << run.output;
+  EXPECT_GT(summary_value(run.output, "passengers.delivered"), 800.0) << run.output;
+  EXPECT_EQ(summary_value(run.output, "passengers.unserved"), 0.0) << run.output;
+  EXPECT_EQ(summary_value(run.output, "passengers.waiting_at_end"), 0.0) << run.output;
+  EXPECT_EQ(summary_value(run.output, "plan.flights.flown"),
+            summary_value(run.output, "plan.flights.planned"))
+      << run.output;
+}
+
 TEST(Cli, AStalePlanIsRefusedWithTheFirstDifference) {
   const TempFolder folder("stale-plan");
   const std::string plan_dir = (folder.path() / "plan").string();

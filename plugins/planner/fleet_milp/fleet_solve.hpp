@@ -11,7 +11,9 @@
 // A stage returning false has given the plan its final status (error, infeasible or
 // time_limit_no_solution, with a message); finalise() then returns the report as it stands.
 // Each stage may also be called alone (tests do), after the stages before it in the order
-// above; the model stages (build and after) hold cbc_mutex() until the FleetSolve is destroyed.
+// above. build() takes cbc_mutex() and holds it until the FleetSolve is destroyed: on that
+// thread, nothing else that takes it (energy_free_fleet_bound(), another solve) may run
+// meanwhile.
 //
 // Units: seconds of wall clock; fleet in aircraft; flights in departures (Σ count); the
 // objective is fleet + α · flights (α = MilpOptions::flight_weight).

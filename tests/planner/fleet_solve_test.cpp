@@ -1,0 +1,216 @@
+// The stages of the fleet-size solve (plugins/planner/fleet_milp/fleet_solve.hpp) run one by
+// one on hand-sized instances: what each stage decides and what it leaves for the next.
+
+#include "fleet_solve.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "fleet_milp.hpp"
+#include "planner_instances.hpp"
+
+namespace vertisim::plugins::planner {
+namespace {
+
+MilpOptions quiet(Formulation f = Formulation::strengthened) {
+  MilpOptions o;
+  o.formulation = f;
+  o.time_limit_s = 60.0;
+  o.log_level = 0;
+  return o;
+}
+
+long long flights_of(const sdk::Plan& plan) {
+  long long n = 0;
+  for (const sdk::PlannedFlight& f : plan.flights) n += f.count;
+  return n;
+}
+
+// Two vertiports, 24 one-hour steps, `per_hour` flights each way every hour, τ = 1 step, κ
+// levels per flight (as in fleet_milp_test.cpp). With K = 2, κ = 1 and 1800 s per level the
+// optimum is 3 aircraft and 48 flights (fleet_milp_test.cpp proves it by hand), and both LP
+// bounds are met: fleet >= 3, flights >= 48.
+sdk::PlanningInputs shuttle(int levels, int kappa, std::vector<double> gamma_s, int per_hour = 1) {
+  sdk::PlanningInputs in = test::blank_instance(2, 24, levels, 1, kappa, 3600.0);
+  for (int t = 0; t < 24; ++t) {
+    in.flight_demand[in.index(0, 1, t)] = per_hour;
+    in.flight_demand[in.index(1, 0, t)] = per_hour;
+  }
+  in.charge_time_s = std::move(gamma_s);
+  return in;
+}
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+TEST(FleetSolve, ValidateRejectsBadInputsAndOptionsWithTheReason) {
+  const MilpOptions opt = quiet();
+  {
+    sdk::PlanningInputs in = shuttle(2, 1, {1800.0, 1800.0});
+    in.flight_steps.pop_back();
+    FleetSolve solve(in, opt);
+    EXPECT_FALSE(solve.validate());
+    EXPECT_TRUE(solve.finished());
+    const MilpReport r = solve.finalise();
+    EXPECT_EQ(r.plan.status, sdk::PlanStatus::error);
+    EXPECT_TRUE(contains(r.plan.message, "invalid planning inputs: flight_steps has"))
+        << r.plan.message;
+  }
+  {
+    const sdk::PlanningInputs in = shuttle(2, 1, {1800.0, 1800.0});
+    MilpOptions zero = opt;
+    zero.time_limit_s = 0.0;
+    FleetSolve solve(in, zero);
+    EXPECT_FALSE(solve.validate());
+    EXPECT_EQ(solve.report().plan.status, sdk::PlanStatus::error);
+    EXPECT_TRUE(contains(solve.report().plan.message, "invalid options"))
+        << solve.report().plan.message;
+  }
+  {
+    sdk::PlanningInputs in = shuttle(4, 1, {900.0, 900.0, 900.0, 900.0});
+    in.flight_levels[in.index(0, 1, 5)] = 5;  // κ = 5 > K = 4
+    FleetSolve solve(in, opt);
+    EXPECT_FALSE(solve.validate());
+    EXPECT_EQ(solve.report().plan.status, sdk::PlanStatus::infeasible);
+    EXPECT_TRUE(contains(solve.report().plan.message, "kappa = 5")) << solve.report().plan.message;
+  }
+  const sdk::PlanningInputs good = shuttle(2, 1, {1800.0, 1800.0});
+  FleetSolve solve(good, opt);
+  EXPECT_TRUE(solve.validate());
+  EXPECT_FALSE(solve.finished());
+}
+
+// Below K = 24 there is no coarse pass: nothing is lifted, no incumbent comes from it.
+TEST(FleetSolve, NoCoarsePassBelowTwentyFourLevels) {
+  const sdk::PlanningInputs in = shuttle(2, 1, {1800.0, 1800.0});
+  const MilpOptions opt = quiet();
+  FleetSolve solve(in, opt);
+  ASSERT_TRUE(solve.validate());
+  solve.coarse_pass();
+  ASSERT_TRUE(solve.root_lp());
+  solve.fleet_bounds();
+  solve.use_coarse_schedule();
+  EXPECT_FALSE(solve.has_incumbent());
+  EXPECT_EQ(solve.report().coarse_fleet, -1);
+  EXPECT_EQ(solve.report().coarse_s, 0.0);
+}
+
+TEST(FleetSolve, RootLpAndFleetBoundsGiveTheFleetAndFlightsBounds) {
+  const sdk::PlanningInputs in = shuttle(2, 1, {1800.0, 1800.0});
+  const MilpOptions opt = quiet();
+  const int energy_free = energy_free_fleet_bound(in);  // before build() takes the solver lock
+  FleetSolve solve(in, opt);
+  ASSERT_TRUE(solve.validate());
+  ASSERT_TRUE(solve.build());
+  EXPECT_EQ(solve.report().energy_free_bound, energy_free);
+  EXPECT_GT(solve.report().plan.rows, 0);
+  ASSERT_TRUE(solve.root_lp()) << solve.report().plan.message;
+  const double root = solve.report().lp_bound;
+  EXPECT_GT(root, 2.0);
+  EXPECT_LE(root, 3.0 + 48e-5 + 1e-9);
+  EXPECT_DOUBLE_EQ(solve.bound(), root);
+  solve.fleet_bounds();
+  const MilpReport& r = solve.report();
+  EXPECT_GT(r.fleet_lp_bound, 2.0);
+  EXPECT_LE(r.fleet_lp_bound, 3.0 + 1e-9);
+  EXPECT_EQ(solve.fleet_lower_bound(), 3);
+  EXPECT_EQ(r.fleet_lower_bound, 3);
+  EXPECT_EQ(solve.flights_lower_bound(), 48);  // the demand: 24 each way
+  EXPECT_EQ(r.flights_lower_bound, 48);
+  EXPECT_NEAR(solve.bound(), 3 + 48e-5, 1e-12);
+  EXPECT_FALSE(solve.has_incumbent());
+}
+
+TEST(FleetSolve, SearchAtTheFleetBoundFindsTheKnownOptimum) {
+  const sdk::PlanningInputs in = shuttle(2, 1, {1800.0, 1800.0});
+  const MilpOptions opt = quiet();
+  FleetSolve solve(in, opt);
+  ASSERT_TRUE(solve.validate() && solve.root_lp());
+  solve.fleet_bounds();
+  EXPECT_FALSE(solve.search_at_fleet(solve.fleet_lower_bound()));  // the search is over
+  EXPECT_TRUE(solve.has_incumbent());
+  EXPECT_TRUE(solve.proven()) << solve.how();
+  EXPECT_EQ(solve.report().plan.fleet_size, 3);
+  EXPECT_EQ(flights_of(solve.report().plan), 48);
+  const MilpReport r = solve.finalise();
+  EXPECT_EQ(r.plan.status, sdk::PlanStatus::optimal) << r.plan.message;
+  EXPECT_TRUE(r.verification.empty());
+  EXPECT_TRUE(verify_plan(in, r.plan).empty());
+}
+
+// One aircraft fewer than the bound: the fixed-fleet LP is infeasible, the stage says "go on
+// with the next fleet" and the proven fleet bound rises to the searched fleet + 1.
+TEST(FleetSolve, SearchBelowTheBoundProvesThatFleetInfeasible) {
+  const sdk::PlanningInputs in = shuttle(2, 1, {1800.0, 1800.0});
+  const MilpOptions opt = quiet();
+  FleetSolve solve(in, opt);
+  ASSERT_TRUE(solve.validate() && solve.root_lp());
+  solve.fleet_bounds();
+  EXPECT_TRUE(solve.search_at_fleet(2));
+  EXPECT_EQ(solve.report().fleet_lower_bound, 3);
+  EXPECT_FALSE(solve.has_incumbent());
+  EXPECT_GE(solve.bound(), 3.0);
+}
+
+TEST(FleetSolve, PlainBranchAndCutFindsTheSameOptimum) {
+  const sdk::PlanningInputs in = shuttle(2, 1, {1800.0, 1800.0});
+  const MilpOptions opt = quiet(Formulation::plain);
+  FleetSolve solve(in, opt);
+  ASSERT_FALSE(solve.strengthened());
+  ASSERT_TRUE(solve.validate() && solve.root_lp());
+  EXPECT_TRUE(solve.branch_and_cut());
+  EXPECT_TRUE(solve.proven());
+  const MilpReport r = solve.finalise();
+  ASSERT_EQ(r.plan.status, sdk::PlanStatus::optimal) << r.plan.message;
+  EXPECT_EQ(r.plan.fleet_size, 3);
+  EXPECT_EQ(flights_of(r.plan), 48);
+}
+
+// κ = K = 2 and two flights each way per hour need 96 full sessions a day; one charger per
+// vertiport gives 48 session-steps. Two departures from A in step 0 need two pads there in that
+// step. The LP relaxation is infeasible in both cases, and the diagnosis says which limit.
+TEST(FleetSolve, DiagnosisNamesChargersOrParking) {
+  const MilpOptions opt = quiet();
+  {
+    sdk::PlanningInputs in = shuttle(2, 2, {1800.0, 1800.0}, 2);
+    in.chargers = {1, 1};
+    FleetSolve solve(in, opt);
+    ASSERT_TRUE(solve.validate());
+    EXPECT_FALSE(solve.root_lp());
+    const std::string& m = solve.report().plan.message;
+    EXPECT_EQ(solve.report().plan.status, sdk::PlanStatus::infeasible);
+    EXPECT_TRUE(contains(m, "infeasible: the LP relaxation is infeasible")) << m;
+    EXPECT_TRUE(contains(m, "without the charger limits it is feasible")) << m;
+    EXPECT_FALSE(contains(m, "parking")) << m;
+  }
+  {
+    sdk::PlanningInputs in = shuttle(2, 1, {1800.0, 1800.0});
+    in.flight_demand[in.index(0, 1, 0)] = 2;
+    in.flight_demand[in.index(1, 0, 0)] = 2;
+    in.parking_pads = {1, -1};
+    FleetSolve solve(in, opt);
+    ASSERT_TRUE(solve.validate());
+    ASSERT_TRUE(solve.build());
+    // The stage alone: the LP is infeasible with the parking rows and feasible without them.
+    EXPECT_TRUE(
+        contains(solve.diagnose_infeasibility(), "without the parking limits it is feasible"));
+  }
+  {
+    sdk::PlanningInputs in = shuttle(2, 1, {1800.0, 1800.0});
+    in.flight_demand[in.index(0, 1, 0)] = 2;
+    in.flight_demand[in.index(1, 0, 0)] = 2;
+    in.parking_pads = {1, -1};
+    FleetSolve solve(in, opt);
+    ASSERT_TRUE(solve.validate());
+    EXPECT_FALSE(solve.root_lp());
+    const std::string& m = solve.report().plan.message;
+    EXPECT_TRUE(contains(m, "without the parking limits it is feasible")) << m;
+    EXPECT_FALSE(contains(m, "charger")) << m;
+  }
+}
+
+}  // namespace
+}  // namespace vertisim::plugins::planner

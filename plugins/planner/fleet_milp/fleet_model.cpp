@@ -87,147 +87,204 @@ int ColumnModel::add_col(double cost, double lb, double ub, bool integer, ColInf
   return col;
 }
 
-BuiltModel build_model(const sdk::PlanningInputs& in, const MilpOptions& opt) {
-  BuiltModel out;
-  ColumnModel& m = out.m;
-  const int S = in.steps;
-  const int V = in.vertiports;
-  const int K = in.soc_levels;
-  const int L = K + 1;
-  const bool strong = opt.formulation == Formulation::strengthened;
-  const double alpha = opt.flight_weight;
-  const ChargeTable table = make_charge_table(in);
-  const std::vector<char> keep = undominated_charges(table);
+namespace {
 
-  auto B = [&](int i, int k, int t) { return (i * L + k) * S + t; };
-  for (int r = 0; r < V * L * S; ++r) m.add_row(0.0, 0.0);
+// build_model() in steps: the rows first, then the columns by kind. Rows and columns are added
+// in the same order as the steps below, which fixes their indices.
+class ModelBuilder {
+ public:
+  ModelBuilder(const sdk::PlanningInputs& in, const MilpOptions& opt, BuiltModel& out)
+      : in_(in),
+        opt_(opt),
+        out_(out),
+        m_(out.m),
+        S_(in.steps),
+        V_(in.vertiports),
+        K_(in.soc_levels),
+        L_(in.soc_levels + 1),
+        strong_(opt.formulation == Formulation::strengthened),
+        table_(make_charge_table(in)),
+        keep_(undominated_charges(table_)) {}
 
-  std::vector<int> demand_row(in.flight_demand.size(), -1);
-  for (int i = 0; i < V; ++i)
-    for (int j = 0; j < V; ++j)
-      for (int t = 0; t < S; ++t) {
-        const std::size_t ix = in.index(i, j, t);
-        if (i != j && in.flight_demand[ix] > 0) {
-          demand_row[ix] = m.add_row(in.flight_demand[ix], kInf);
-          out.demanded_flights += in.flight_demand[ix];
-        }
-      }
-
-  std::vector<int> cap_base(static_cast<std::size_t>(V), -1);
-  for (int i = 0; i < V; ++i) {
-    if (!charger_limited(in, i)) continue;
-    if (strong && !charging_allowed(in, i)) continue;  // no session columns at i at all
-    cap_base[static_cast<std::size_t>(i)] = m.rows();
-    for (int t = 0; t < S; ++t)
-      out.cap_rows.push_back(
-          m.add_row(-kInf, static_cast<double>(in.chargers[static_cast<std::size_t>(i)])));
+  void balance_rows() {
+    for (int r = 0; r < V_ * L_ * S_; ++r) m_.add_row(0.0, 0.0);
   }
+
+  void demand_rows() {
+    demand_row_.assign(in_.flight_demand.size(), -1);
+    for (int i = 0; i < V_; ++i)
+      for (int j = 0; j < V_; ++j)
+        for (int t = 0; t < S_; ++t) {
+          const std::size_t ix = in_.index(i, j, t);
+          if (i != j && in_.flight_demand[ix] > 0) {
+            demand_row_[ix] = m_.add_row(in_.flight_demand[ix], kInf);
+            out_.demanded_flights += in_.flight_demand[ix];
+          }
+        }
+  }
+
+  void charger_rows() {
+    cap_base_.assign(static_cast<std::size_t>(V_), -1);
+    for (int i = 0; i < V_; ++i) {
+      if (!charger_limited(in_, i)) continue;
+      if (strong_ && !charging_allowed(in_, i)) continue;  // no session columns at i at all
+      cap_base_[static_cast<std::size_t>(i)] = m_.rows();
+      for (int t = 0; t < S_; ++t)
+        out_.cap_rows.push_back(
+            m_.add_row(-kInf, static_cast<double>(in_.chargers[static_cast<std::size_t>(i)])));
+    }
+  }
+
   // Parking at i in step t: idle through t, charging in t, boarding for a departure in t and
   // landing for an arrival at step t + 1 (conservative: a pad may serve both in one step).
-  std::vector<int> pad_base(static_cast<std::size_t>(V), -1);
-  for (int i = 0; i < V; ++i) {
-    if (!parking_limited(in, i)) continue;
-    pad_base[static_cast<std::size_t>(i)] = m.rows();
-    for (int t = 0; t < S; ++t)
-      out.pad_rows.push_back(
-          m.add_row(-kInf, static_cast<double>(in.parking_pads[static_cast<std::size_t>(i)])));
-  }
-  auto pad_row = [&](int i, long long t) {
-    const int base = pad_base[static_cast<std::size_t>(i)];
-    return base < 0 ? -1 : base + wrap(t, S);
-  };
-  const int fleet_row = strong ? m.add_row(0.0, 0.0) : -1;
-
-  // Fleet coefficient of an arc (the number of times it spans the cut counted as the fleet).
-  auto crossing = [&](int t, int length) { return static_cast<double>((t + length) / S); };
-
-  // Places a column's fleet coefficient: in the objective (plain) or in the fleet row.
-  std::vector<Entry> e;
-  auto add = [&](double fleet_coef, double cost, bool integer, ColInfo ci) {
-    if (fleet_coef != 0.0) {
-      if (strong)
-        e.push_back({fleet_row, -fleet_coef});
-      else
-        cost += fleet_coef;
+  void parking_rows() {
+    pad_base_.assign(static_cast<std::size_t>(V_), -1);
+    for (int i = 0; i < V_; ++i) {
+      if (!parking_limited(in_, i)) continue;
+      pad_base_[static_cast<std::size_t>(i)] = m_.rows();
+      for (int t = 0; t < S_; ++t)
+        out_.pad_rows.push_back(
+            m_.add_row(-kInf, static_cast<double>(in_.parking_pads[static_cast<std::size_t>(i)])));
     }
-    m.add_col(cost, 0.0, kInf, integer, ci, e.data(), static_cast<int>(e.size()));
-  };
-
-  if (strong) {
-    Entry f{fleet_row, 1.0};
-    out.fleet_col = m.add_col(1.0, 0.0, kInf, true, {ColKind::fleet, 0, 0, 0, 0}, &f, 1);
   }
 
-  // Flights.
-  for (int i = 0; i < V; ++i)
-    for (int j = 0; j < V; ++j) {
-      if (i == j) continue;
-      for (int t = 0; t < S; ++t) {
-        const std::size_t ix = in.index(i, j, t);
-        const int tau = in.flight_steps[ix];
-        const int kappa = in.flight_levels[ix];
-        const int kmin = opt.forbid_below_reserve ? std::max(1, kappa) : 1;
-        const int arrive = wrap(static_cast<long long>(t) + tau, S);
-        for (int k = kmin; k <= K; ++k) {
-          e.clear();
-          e.push_back({B(i, k, t), -1.0});
-          e.push_back({B(j, std::max(0, k - kappa), arrive), 1.0});
-          if (demand_row[ix] >= 0) e.push_back({demand_row[ix], 1.0});
-          if (const int r = pad_row(i, t); r >= 0) e.push_back({r, 1.0});
-          if (const int r = pad_row(j, static_cast<long long>(arrive) - 1); r >= 0)
-            e.push_back({r, 1.0});
-          const double fc = opt.count_boundary_aircraft ? crossing(t, tau) : 0.0;
-          add(fc, alpha, true, {ColKind::flight, i, j, k, t});
-        }
-      }
-    }
+  void fleet_row_and_column() {
+    if (!strong_) return;
+    fleet_row_ = m_.add_row(0.0, 0.0);
+    Entry f{fleet_row_, 1.0};
+    out_.fleet_col = m_.add_col(1.0, 0.0, kInf, true, {ColKind::fleet, 0, 0, 0, 0}, &f, 1);
+  }
 
-  // Charge sessions.
-  for (int i = 0; i < V; ++i) {
-    if (strong && !charging_allowed(in, i)) continue;
-    for (int x = 0; x < L; ++x)
-      for (int y = x + 1; y < L; ++y) {
-        const int d = table.at(x, y);
-        if (d < 0) continue;
-        const bool kept = keep[static_cast<std::size_t>(x) * static_cast<std::size_t>(L) +
-                               static_cast<std::size_t>(y)];
-        if (strong && !kept) {
-          out.charge_columns_removed += S;
-          continue;
-        }
-        for (int t = 0; t < S; ++t) {
-          e.clear();
-          e.push_back({B(i, x, t), -1.0});
-          e.push_back({B(i, y, wrap(static_cast<long long>(t) + d, S)), 1.0});
-          if (cap_base[static_cast<std::size_t>(i)] >= 0)
-            for (int s = 0; s < d; ++s)
-              e.push_back(
-                  {cap_base[static_cast<std::size_t>(i)] + wrap(static_cast<long long>(t) + s, S),
-                   1.0});
-          if (pad_base[static_cast<std::size_t>(i)] >= 0)
-            for (int s = 0; s < d; ++s)
-              e.push_back({pad_row(i, static_cast<long long>(t) + s), 1.0});
-          const double fc = opt.count_boundary_aircraft ? crossing(t, d) : (t == 0 ? 1.0 : 0.0);
-          add(fc, 0.0, true, {ColKind::charge, i, x, y, t});
+  void flight_columns() {
+    for (int i = 0; i < V_; ++i)
+      for (int j = 0; j < V_; ++j) {
+        if (i == j) continue;
+        for (int t = 0; t < S_; ++t) {
+          const std::size_t ix = in_.index(i, j, t);
+          const int tau = in_.flight_steps[ix];
+          const int kappa = in_.flight_levels[ix];
+          const int kmin = opt_.forbid_below_reserve ? std::max(1, kappa) : 1;
+          const int arrive = wrap(static_cast<long long>(t) + tau, S_);
+          for (int k = kmin; k <= K_; ++k) {
+            e_.clear();
+            e_.push_back({B(i, k, t), -1.0});
+            e_.push_back({B(j, std::max(0, k - kappa), arrive), 1.0});
+            if (demand_row_[ix] >= 0) e_.push_back({demand_row_[ix], 1.0});
+            if (const int r = pad_row(i, t); r >= 0) e_.push_back({r, 1.0});
+            if (const int r = pad_row(j, static_cast<long long>(arrive) - 1); r >= 0)
+              e_.push_back({r, 1.0});
+            const double fc = opt_.count_boundary_aircraft ? crossing(t, tau) : 0.0;
+            add(fc, opt_.flight_weight, true, {ColKind::flight, i, j, k, t});
+          }
         }
       }
+  }
+
+  void charge_columns() {
+    for (int i = 0; i < V_; ++i) {
+      if (strong_ && !charging_allowed(in_, i)) continue;
+      for (int x = 0; x < L_; ++x)
+        for (int y = x + 1; y < L_; ++y) {
+          const int d = table_.at(x, y);
+          if (d < 0) continue;
+          const bool kept = keep_[static_cast<std::size_t>(x) * static_cast<std::size_t>(L_) +
+                                  static_cast<std::size_t>(y)];
+          if (strong_ && !kept) {
+            out_.charge_columns_removed += S_;
+            continue;
+          }
+          for (int t = 0; t < S_; ++t) add_session(i, x, y, t, d);
+        }
+    }
   }
 
   // Idle: n(i, k, t) carried from step t-1 into step t. Integer in the plain form; continuous
   // in the strengthened one (exact: with integer flights and sessions every n(i,k,·) is an
   // integer offset of n(i,k,0), and rounding n(i,k,0) down to its integer lower bound keeps
   // every n >= 0 and does not increase the fleet).
-  for (int i = 0; i < V; ++i)
-    for (int k = 0; k < L; ++k)
-      for (int t = 0; t < S; ++t) {
-        e.clear();
-        e.push_back({B(i, k, t), 1.0});
-        e.push_back({B(i, k, wrap(static_cast<long long>(t) - 1, S)), -1.0});
-        if (const int r = pad_row(i, static_cast<long long>(t) - 1); r >= 0) e.push_back({r, 1.0});
-        const double fc =
-            opt.count_boundary_aircraft ? (t == 0 ? 1.0 : 0.0) : (t == wrap(1, S) ? 1.0 : 0.0);
-        add(fc, 0.0, !strong, {ColKind::idle, i, k, 0, t});
-      }
+  void idle_columns() {
+    for (int i = 0; i < V_; ++i)
+      for (int k = 0; k < L_; ++k)
+        for (int t = 0; t < S_; ++t) {
+          e_.clear();
+          e_.push_back({B(i, k, t), 1.0});
+          e_.push_back({B(i, k, wrap(static_cast<long long>(t) - 1, S_)), -1.0});
+          if (const int r = pad_row(i, static_cast<long long>(t) - 1); r >= 0)
+            e_.push_back({r, 1.0});
+          const double fc =
+              opt_.count_boundary_aircraft ? (t == 0 ? 1.0 : 0.0) : (t == wrap(1, S_) ? 1.0 : 0.0);
+          add(fc, 0.0, !strong_, {ColKind::idle, i, k, 0, t});
+        }
+  }
+
+ private:
+  // The balance row of node (i, k, t).
+  int B(int i, int k, int t) const { return (i * L_ + k) * S_ + t; }
+
+  int pad_row(int i, long long t) const {
+    const int base = pad_base_[static_cast<std::size_t>(i)];
+    return base < 0 ? -1 : base + wrap(t, S_);
+  }
+
+  // Fleet coefficient of an arc (the number of times it spans the cut counted as the fleet).
+  double crossing(int t, int length) const { return static_cast<double>((t + length) / S_); }
+
+  // Adds a column with the entries e_ and places its fleet coefficient: in the objective
+  // (plain) or in the fleet row.
+  void add(double fleet_coef, double cost, bool integer, ColInfo ci) {
+    if (fleet_coef != 0.0) {
+      if (strong_)
+        e_.push_back({fleet_row_, -fleet_coef});
+      else
+        cost += fleet_coef;
+    }
+    m_.add_col(cost, 0.0, kInf, integer, ci, e_.data(), static_cast<int>(e_.size()));
+  }
+
+  // The session x -> y of d steps at vertiport i starting in step t.
+  void add_session(int i, int x, int y, int t, int d) {
+    e_.clear();
+    e_.push_back({B(i, x, t), -1.0});
+    e_.push_back({B(i, y, wrap(static_cast<long long>(t) + d, S_)), 1.0});
+    if (cap_base_[static_cast<std::size_t>(i)] >= 0)
+      for (int s = 0; s < d; ++s)
+        e_.push_back(
+            {cap_base_[static_cast<std::size_t>(i)] + wrap(static_cast<long long>(t) + s, S_),
+             1.0});
+    if (pad_base_[static_cast<std::size_t>(i)] >= 0)
+      for (int s = 0; s < d; ++s) e_.push_back({pad_row(i, static_cast<long long>(t) + s), 1.0});
+    const double fc = opt_.count_boundary_aircraft ? crossing(t, d) : (t == 0 ? 1.0 : 0.0);
+    add(fc, 0.0, true, {ColKind::charge, i, x, y, t});
+  }
+
+  const sdk::PlanningInputs& in_;
+  const MilpOptions& opt_;
+  BuiltModel& out_;
+  ColumnModel& m_;
+  const int S_, V_, K_, L_;
+  const bool strong_;
+  const ChargeTable table_;
+  const std::vector<char> keep_;
+  std::vector<int> demand_row_;  // per (i, j, t): its demand row, -1 without demand
+  std::vector<int> cap_base_;    // per vertiport: its first charger row (step 0), -1 if none
+  std::vector<int> pad_base_;    // per vertiport: its first parking row (step 0), -1 if none
+  int fleet_row_ = -1;
+  std::vector<Entry> e_;  // the entries of the column being added
+};
+
+}  // namespace
+
+BuiltModel build_model(const sdk::PlanningInputs& in, const MilpOptions& opt) {
+  BuiltModel out;
+  ModelBuilder b(in, opt, out);
+  b.balance_rows();
+  b.demand_rows();
+  b.charger_rows();
+  b.parking_rows();
+  b.fleet_row_and_column();
+  b.flight_columns();
+  b.charge_columns();
+  b.idle_columns();
   return out;
 }
 

@@ -261,42 +261,34 @@ std::vector<int> aircraft_at_cuts(const sdk::PlanningInputs& in, const sdk::Plan
   return cut_counts(in, plan, f);
 }
 
-std::vector<std::string> verify_plan(const sdk::PlanningInputs& in, const sdk::Plan& plan,
-                                     std::size_t max_problems) {
-  std::vector<std::string> p = check_inputs(in);
-  if (!p.empty()) {
-    p.insert(p.begin(), "inputs are malformed");
-    return p;
-  }
-  auto problem = [&](std::string s) {
-    if (p.size() < max_problems) p.push_back(std::move(s));
-  };
-  const int S = in.steps, V = in.vertiports, L = in.soc_levels + 1;
-  const std::size_t cells = static_cast<std::size_t>(V) * static_cast<std::size_t>(L);
-  if (plan.initial_idle.size() != cells) {
-    problem("initial_idle has " + std::to_string(plan.initial_idle.size()) +
-            " entries, expected vertiports * (K + 1) = " + std::to_string(cells));
-    return p;
-  }
-  for (std::size_t q = 0; q < cells; ++q)
-    if (plan.initial_idle[q] < 0)
-      problem("initial_idle at vertiport " + std::to_string(q / static_cast<std::size_t>(L)) +
-              " level " + std::to_string(q % static_cast<std::size_t>(L)) + " is negative");
-  Flows f = compute_flows(in, plan, max_problems);
-  for (std::string& s : f.problems) problem(std::move(s));
+namespace {
 
-  // Demand.
-  for (int i = 0; i < V; ++i)
-    for (int j = 0; j < V; ++j)
-      for (int t = 0; t < S; ++t) {
+// verify_plan()'s list of problems, at most `max` of them.
+struct Problems {
+  std::vector<std::string>& lines;
+  std::size_t max;
+  void add(std::string s) {
+    if (lines.size() < max) lines.push_back(std::move(s));
+  }
+};
+
+void check_demand(const sdk::PlanningInputs& in, const Flows& f, Problems& problems) {
+  for (int i = 0; i < in.vertiports; ++i)
+    for (int j = 0; j < in.vertiports; ++j)
+      for (int t = 0; t < in.steps; ++t) {
         const std::size_t ix = in.index(i, j, t);
         if (i != j && f.served[ix] < in.flight_demand[ix])
-          problem("demand " + route(i, j) + " at " + at_step(in, t) + ": " +
-                  std::to_string(f.served[ix]) + " flight(s) planned, " +
-                  std::to_string(in.flight_demand[ix]) + " demanded");
+          problems.add("demand " + route(i, j) + " at " + at_step(in, t) + ": " +
+                       std::to_string(f.served[ix]) + " flight(s) planned, " +
+                       std::to_string(in.flight_demand[ix]) + " demanded");
       }
+}
 
-  // Conservation at every (i, k, t) and closure of the periodic day.
+// Conservation at every (i, k, t) and closure of the periodic day. Returns the aircraft on the
+// ground per i * S + t: f.ground plus those idle through the step.
+std::vector<long long> check_conservation(const sdk::PlanningInputs& in, const sdk::Plan& plan,
+                                          const Flows& f, Problems& problems) {
+  const int S = in.steps, V = in.vertiports, L = in.soc_levels + 1;
   std::vector<long long> idle(plan.initial_idle.begin(), plan.initial_idle.end());
   std::vector<long long> parked = f.ground;  // + idle through each step, below
   for (int t = 0; t < S; ++t)
@@ -307,10 +299,10 @@ std::vector<std::string> verify_plan(const sdk::PlanningInputs& in, const sdk::P
         const long long available = n + f.in[f.node(i, k, t)];
         const long long used = f.out[f.node(i, k, t)];
         if (used > available)
-          problem("vertiport " + std::to_string(i) + " level " + std::to_string(k) + " " +
-                  at_step(in, t) + ": " + std::to_string(used) +
-                  " aircraft depart or start charging but only " + std::to_string(available) +
-                  " are there");
+          problems.add("vertiport " + std::to_string(i) + " level " + std::to_string(k) + " " +
+                       at_step(in, t) + ": " + std::to_string(used) +
+                       " aircraft depart or start charging but only " + std::to_string(available) +
+                       " are there");
         n = available - used;
         parked[static_cast<std::size_t>(i) * static_cast<std::size_t>(S) +
                static_cast<std::size_t>(t)] += n;
@@ -320,60 +312,103 @@ std::vector<std::string> verify_plan(const sdk::PlanningInputs& in, const sdk::P
       const std::size_t q =
           static_cast<std::size_t>(i) * static_cast<std::size_t>(L) + static_cast<std::size_t>(k);
       if (idle[q] != plan.initial_idle[q])
-        problem("the day does not close at vertiport " + std::to_string(i) + " level " +
-                std::to_string(k) + ": " + std::to_string(idle[q]) + " idle after step " +
-                std::to_string(S - 1) + ", " + std::to_string(plan.initial_idle[q]) + " at step 0");
+        problems.add("the day does not close at vertiport " + std::to_string(i) + " level " +
+                     std::to_string(k) + ": " + std::to_string(idle[q]) + " idle after step " +
+                     std::to_string(S - 1) + ", " + std::to_string(plan.initial_idle[q]) +
+                     " at step 0");
     }
+  return parked;
+}
 
-  // The same number of aircraft at every cut, equal to the fleet.
+// The same number of aircraft at every cut, equal to the fleet.
+void check_cuts(const sdk::PlanningInputs& in, const sdk::Plan& plan, const Flows& f,
+                Problems& problems) {
   const std::vector<int> cuts = cut_counts(in, plan, f);
-  for (int c = 0; c < S; ++c)
+  for (int c = 0; c < in.steps; ++c)
     if (cuts[static_cast<std::size_t>(c)] != plan.fleet_size) {
-      problem("fleet_size is " + std::to_string(plan.fleet_size) + " but " +
-              std::to_string(cuts[static_cast<std::size_t>(c)]) +
-              " aircraft are present at the cut before " + at_step(in, c) +
-              " (idle + in flight + charging)");
+      problems.add("fleet_size is " + std::to_string(plan.fleet_size) + " but " +
+                   std::to_string(cuts[static_cast<std::size_t>(c)]) +
+                   " aircraft are present at the cut before " + at_step(in, c) +
+                   " (idle + in flight + charging)");
       break;
     }
   if (!cuts.empty()) {
     const auto [lo, hi] = std::minmax_element(cuts.begin(), cuts.end());
     if (*lo != *hi)
-      problem("aircraft are not conserved over the day: between " + std::to_string(*lo) + " and " +
-              std::to_string(*hi) + " present at the cuts");
+      problems.add("aircraft are not conserved over the day: between " + std::to_string(*lo) +
+                   " and " + std::to_string(*hi) + " present at the cuts");
   }
+}
 
-  // Charger capacity.
-  if (!in.chargers.empty())
-    for (int i = 0; i < V; ++i) {
-      const int cap = in.chargers[static_cast<std::size_t>(i)];
-      if (cap < 0) continue;
-      for (int t = 0; t < S; ++t) {
-        const long long busy =
-            f.occupancy[static_cast<std::size_t>(i) * static_cast<std::size_t>(S) +
-                        static_cast<std::size_t>(t)];
-        if (busy > cap) {
-          problem("vertiport " + std::to_string(i) + " " + at_step(in, t) + ": " +
-                  std::to_string(busy) + " charge sessions in progress, " + std::to_string(cap) +
-                  " charger(s)");
-          break;
-        }
-      }
-    }
-  // Parking.
-  for (int i = 0; i < V; ++i) {
-    if (!parking_limited(in, i)) continue;
-    const int cap = in.parking_pads[static_cast<std::size_t>(i)];
-    for (int t = 0; t < S; ++t) {
-      const long long n = parked[static_cast<std::size_t>(i) * static_cast<std::size_t>(S) +
-                                 static_cast<std::size_t>(t)];
-      if (n > cap) {
-        problem("vertiport " + std::to_string(i) + " " + at_step(in, t) + ": " + std::to_string(n) +
-                " aircraft on the ground (idle, charging, boarding or landing), " +
-                std::to_string(cap) + " parking pad(s)");
+// Sessions in progress within the chargers (the first step over, per vertiport).
+void check_chargers(const sdk::PlanningInputs& in, const Flows& f, Problems& problems) {
+  if (in.chargers.empty()) return;
+  for (int i = 0; i < in.vertiports; ++i) {
+    const int cap = in.chargers[static_cast<std::size_t>(i)];
+    if (cap < 0) continue;
+    for (int t = 0; t < in.steps; ++t) {
+      const long long busy =
+          f.occupancy[static_cast<std::size_t>(i) * static_cast<std::size_t>(in.steps) +
+                      static_cast<std::size_t>(t)];
+      if (busy > cap) {
+        problems.add("vertiport " + std::to_string(i) + " " + at_step(in, t) + ": " +
+                     std::to_string(busy) + " charge sessions in progress, " + std::to_string(cap) +
+                     " charger(s)");
         break;
       }
     }
   }
+}
+
+// Aircraft on the ground (`parked`, per i * S + t) within the pads (the first step over, per
+// vertiport).
+void check_parking(const sdk::PlanningInputs& in, const std::vector<long long>& parked,
+                   Problems& problems) {
+  for (int i = 0; i < in.vertiports; ++i) {
+    if (!parking_limited(in, i)) continue;
+    const int cap = in.parking_pads[static_cast<std::size_t>(i)];
+    for (int t = 0; t < in.steps; ++t) {
+      const long long n = parked[static_cast<std::size_t>(i) * static_cast<std::size_t>(in.steps) +
+                                 static_cast<std::size_t>(t)];
+      if (n > cap) {
+        problems.add("vertiport " + std::to_string(i) + " " + at_step(in, t) + ": " +
+                     std::to_string(n) +
+                     " aircraft on the ground (idle, charging, boarding or landing), " +
+                     std::to_string(cap) + " parking pad(s)");
+        break;
+      }
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> verify_plan(const sdk::PlanningInputs& in, const sdk::Plan& plan,
+                                     std::size_t max_problems) {
+  std::vector<std::string> p = check_inputs(in);
+  if (!p.empty()) {
+    p.insert(p.begin(), "inputs are malformed");
+    return p;
+  }
+  Problems problems{p, max_problems};
+  const int L = in.soc_levels + 1;
+  const std::size_t cells = static_cast<std::size_t>(in.vertiports) * static_cast<std::size_t>(L);
+  if (plan.initial_idle.size() != cells) {
+    problems.add("initial_idle has " + std::to_string(plan.initial_idle.size()) +
+                 " entries, expected vertiports * (K + 1) = " + std::to_string(cells));
+    return p;
+  }
+  for (std::size_t q = 0; q < cells; ++q)
+    if (plan.initial_idle[q] < 0)
+      problems.add("initial_idle at vertiport " + std::to_string(q / static_cast<std::size_t>(L)) +
+                   " level " + std::to_string(q % static_cast<std::size_t>(L)) + " is negative");
+  Flows f = compute_flows(in, plan, max_problems);
+  for (std::string& s : f.problems) problems.add(std::move(s));
+  check_demand(in, f, problems);
+  const std::vector<long long> parked = check_conservation(in, plan, f, problems);
+  check_cuts(in, plan, f, problems);
+  check_chargers(in, f, problems);
+  check_parking(in, parked, problems);
   return p;
 }
 

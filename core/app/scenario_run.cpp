@@ -108,6 +108,15 @@ class SinkFanOut final : public network::RecordSink {
   std::vector<plugin::PluginInstance<sdk::OutputSink>>& sinks_;
 };
 
+// Removes each folder that is empty, in order (deepest first); best effort.
+void remove_empty_folders(const std::vector<fs::path>& folders) {
+  for (const auto& f : folders) {
+    std::error_code ec;
+    if (!fs::is_directory(f, ec) || !fs::is_empty(f, ec) || ec) return;
+    fs::remove(f, ec);
+  }
+}
+
 config::PluginChoice default_planner() {
   config::PluginChoice c;
   c.kind = sdk::PluginKind::planner;
@@ -314,21 +323,35 @@ RunReport run_scenario(const config::Scenario& scenario, ScenarioPlugins& plugin
   report.fleet =
       inputs.fleet.aircraft ? static_cast<int>(inputs.fleet.aircraft->size()) : scenario.fleet.size;
 
+  // The folders this run creates for its outputs, deepest first: removed again, when still
+  // empty, if the run fails (a failed run leaves no empty output folder behind).
+  std::vector<fs::path> created;
+  std::size_t begun = 0;  // sinks whose begin() was called
   if (outputs) {
     std::error_code ec;
+    for (fs::path p = report.output_dir.lexically_normal(); !p.empty() && !fs::exists(p, ec);
+         p = p.parent_path()) {
+      created.push_back(p);
+      if (p == p.parent_path()) break;
+    }
     fs::create_directories(report.output_dir, ec);
     if (ec || !fs::is_directory(report.output_dir)) {
+      remove_empty_folders(created);
       throw std::runtime_error("cannot create output folder '" + report.output_dir.string() +
                                "': " + (ec ? ec.message() : std::string("not a folder")));
     }
-    sdk::RunInfo run{scenario.info(), scenario.as_yaml(), report.output_dir.string(),
-                     network::DaySimulation::tables()};
-    for (auto& s : plugins.outputs)
-      s.call("begin", [&](sdk::OutputSink& sink) { sink.begin(run); });
   }
 
   SinkFanOut fan_out(plugins.outputs);
   try {
+    if (outputs) {
+      sdk::RunInfo run{scenario.info(), scenario.as_yaml(), report.output_dir.string(),
+                       network::DaySimulation::tables()};
+      for (auto& s : plugins.outputs) {
+        ++begun;
+        s.call("begin", [&](sdk::OutputSink& sink) { sink.begin(run); });
+      }
+    }
     const flight::ProfileSpec profile = read_profile(scenario.flight_profile);
     network::EngineFlights flights(scenario.network, profile, wind, *plugins.aircraft,
                                    plugins.wind.name() + " or " + plugins.aircraft.name());
@@ -354,15 +377,14 @@ RunReport run_scenario(const config::Scenario& scenario, ScenarioPlugins& plugin
         s.call("finish", [&](sdk::OutputSink& sink) { sink.finish(report.summary); });
     }
   } catch (...) {
-    if (outputs) {
-      for (auto& s : plugins.outputs) {
-        try {
-          s->abort();
-        } catch (...) {
-          // Aborting is best effort; the original error is the one to report.
-        }
+    for (std::size_t i = 0; i < begun; ++i) {
+      try {
+        plugins.outputs[i]->abort();
+      } catch (...) {
+        // Aborting is best effort; the original error is the one to report.
       }
     }
+    remove_empty_folders(created);
     throw;
   }
   if (outputs) {

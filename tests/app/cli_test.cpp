@@ -181,6 +181,29 @@ TEST(Cli, UnwritableOutputFolderFailsWithoutLeavingFiles) {
   EXPECT_TRUE(fs::is_empty(out));
 }
 
+TEST(Cli, AFailedRunLeavesNoEmptyOutputFolderBehind) {
+  // output.csv checks its `tables` in begin(), after the output folder is made: the run fails
+  // there, and the folders it created (out and its parent) are gone again.
+  const std::string bad_sink =
+      " --set 'outputs.sinks=[{plugin: output.json}, {plugin: output.csv, params: {tables: "
+      "[no_such_table]}}]'";
+  TempFolder folder("failed-run");
+  const fs::path created = folder.path() / "new" / "out";
+  const Result r = vertisim("run " + kDefaultScenario + bad_sink + " -o " + created.string());
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("unknown table 'no_such_table'"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(folder.path() / "new")) << r.output;
+  EXPECT_TRUE(fs::is_empty(folder.path()));
+
+  // A folder that was there before the run stays, and stays empty.
+  const fs::path existing = folder.path() / "existing";
+  fs::create_directories(existing);
+  const Result again = vertisim("run " + kDefaultScenario + bad_sink + " -o " + existing.string());
+  EXPECT_EQ(again.exit_code, 1) << again.output;
+  EXPECT_TRUE(fs::is_directory(existing));
+  EXPECT_TRUE(fs::is_empty(existing));
+}
+
 TEST(Cli, UnknownLayoutPresetIsLocatedWithTheKnownOnes) {
   const Result r =
       vertisim("validate " + kDefaultScenario + " --set network.vertiports.0.layout=tripple_fato");

@@ -76,7 +76,7 @@ TEST(CcTaperCharger, PaperChargeTimes) {
   const double taper = charger.time_to_charge_s(0.2, 0.8, kCapacity);
   EXPECT_NEAR(taper, 576e6 * 0.8 / 315e3 * std::log(4.0), 1e-9);
   EXPECT_NEAR(taper, 2027.950608266812, 1e-9);
-  EXPECT_NEAR(taper, 2028.0, 0.1);  // DESIGN.md's figure
+  EXPECT_NEAR(taper, 2028.0, 0.1);  // the figure of docs/architecture.md §5.3
   EXPECT_NEAR(charger.time_to_charge_s(0.0, 0.8, kCapacity), constant + taper, 1e-9);
   // Halfway into the taper: ln(0.8 / 0.4).
   EXPECT_NEAR(charger.time_to_charge_s(0.2, 0.6, kCapacity),

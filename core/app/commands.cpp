@@ -23,9 +23,8 @@ HostOptions host_options(const GlobalOptions& global) {
 void print_summary(const config::Scenario& s, const RunReport& r) {
   std::printf(
       "scenario %s (seed %llu): %zu vertiports, fleet %d, %zu passengers, %llu events in %.1f ms\n",
-      s.name.c_str(), static_cast<unsigned long long>(s.seed), s.network.vertiports.size(),
-      r.fleet, r.passengers, static_cast<unsigned long long>(r.events),
-      r.simulate_wall_s * 1e3);
+      s.name.c_str(), static_cast<unsigned long long>(s.seed), s.network.vertiports.size(), r.fleet,
+      r.passengers, static_cast<unsigned long long>(r.events), r.simulate_wall_s * 1e3);
   std::size_t width = 0;
   for (const auto& m : r.summary.metrics) width = std::max(width, m.name.size());
   for (const auto& m : r.summary.metrics) {
@@ -79,8 +78,12 @@ int plugins_command(const GlobalOptions& global, const std::string& scenario_fil
       open_catalog(host_options(global), scenario ? &*scenario : nullptr);
 
   std::printf("search path:\n");
-  for (const auto& f : catalog.folders())
-    std::printf("  %s (%s)\n", f.folder.string().c_str(), f.origin.c_str());
+  for (const auto& f : catalog.folders()) {
+    std::error_code ec;
+    const bool found = std::filesystem::is_directory(f.folder, ec);
+    std::printf("  %s (%s%s)\n", f.folder.string().c_str(), f.origin.c_str(),
+                found ? "" : ", missing");
+  }
   std::size_t name_w = 4, version_w = 7;
   for (const auto& p : catalog.plugins()) {
     name_w = std::max(name_w, p.name.size());

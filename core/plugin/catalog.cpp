@@ -229,6 +229,15 @@ PluginCatalog::Created PluginCatalog::create_configured(std::string_view name, s
     if (!refusals_.empty())
       hint +=
           " (" + std::to_string(refusals_.size()) + " libraries refused, see `vertisim plugins`)";
+    if (!folders_.empty()) {
+      hint += "; folders searched:";
+      for (std::size_t i = 0; i < folders_.size(); ++i) {
+        std::error_code ec;
+        const bool found = std::filesystem::is_directory(folders_[i].folder, ec);
+        hint += std::string(i == 0 ? " " : ", ") + folders_[i].folder.string() + " (" +
+                folders_[i].origin + (found ? ")" : ", missing)");
+      }
+    }
     throw sdk::ParamError(where, key, "unknown plugin '" + std::string(name) + "'", hint);
   }
   const PluginInfo& info = plugins_[index];

@@ -181,6 +181,23 @@ TEST(Catalog, UnknownPluginSuggestsTheClosestOfItsKind) {
   }
 }
 
+TEST(Catalog, UnknownPluginNamesTheFoldersSearched) {
+  PluginCatalog catalog;
+  const fs::path missing = case_folder("no-such-folder");
+  catalog.scan({{case_folder("good"), "--plugin-path"}, {missing, "install prefix"}});
+  Harness h;
+  try {
+    catalog.create<sdk::WindModel>("wind.tset", h.context(), sdk::SourceMark{"s.yaml", 12, 13});
+    FAIL() << "expected an error";
+  } catch (const sdk::ParamError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "s.yaml:12:13: plugins.wind.plugin: unknown plugin 'wind.tset'; did you mean "
+              "'wind.test'? available wind plugins: wind.test; folders searched: " +
+                  case_folder("good").string() + " (--plugin-path), " + missing.string() +
+                  " (install prefix, missing)");
+  }
+}
+
 TEST(Catalog, PluginOfTheWrongKindIsRejected) {
   PluginCatalog catalog;
   ASSERT_TRUE(catalog.load_library(case_library("good")));

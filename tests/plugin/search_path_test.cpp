@@ -46,5 +46,43 @@ TEST(SearchPath, DefaultsEndWithTheBuildTreeWhenItExists) {
   EXPECT_EQ(path[1].folder, build_tree_plugin_folder().lexically_normal());
 }
 
+TEST(SearchPath, ABinaryInTheBuildTreeSearchesTheBuildTreeOnly) {
+  SearchPathInputs in;
+  in.executable = build_tree_plugin_folder().parent_path() / "bin" / "vertisim";
+  ASSERT_TRUE(in_build_tree(in.executable));
+  const auto path = plugin_search_path(in);
+  ASSERT_EQ(path.size(), 1u);
+  EXPECT_EQ(path[0].origin, "build tree");
+  EXPECT_EQ(path[0].folder, build_tree_plugin_folder().lexically_normal());
+}
+
+TEST(SearchPath, AnInstalledBinarySearchesItsOwnPrefixEvenWhenTheFolderIsMissing) {
+  SearchPathInputs in;
+  in.command_line = {"/cli"};
+  in.executable = "/nonexistent/moved/prefix/bin/vertisim";
+  EXPECT_FALSE(in_build_tree(in.executable));
+  const auto path = plugin_search_path(in);
+  ASSERT_EQ(path.size(), 2u);
+  EXPECT_EQ(path[0].folder, "/cli");
+  EXPECT_EQ(path[1].origin, "install prefix");
+  EXPECT_EQ(path[1].folder, installed_plugin_folder(in.executable));
+  EXPECT_EQ(path[1].folder.string().rfind("/nonexistent/moved/prefix/", 0), 0u) << path[1].folder;
+}
+
+TEST(SearchPath, APrefixInstalledInsideTheBuildTreeSearchesThePrefix) {
+  namespace fs = std::filesystem;
+  const fs::path prefix =
+      build_tree_plugin_folder().parent_path() / "tests" / "plugin" / "prefix-in-build-tree";
+  fs::remove_all(prefix);
+  SearchPathInputs in;
+  in.executable = prefix / "bin" / "vertisim";
+  fs::create_directories(installed_plugin_folder(in.executable));
+  const auto path = plugin_search_path(in);
+  fs::remove_all(prefix);
+  ASSERT_EQ(path.size(), 1u);
+  EXPECT_EQ(path[0].origin, "install prefix");
+  EXPECT_EQ(path[0].folder, installed_plugin_folder(in.executable));
+}
+
 }  // namespace
 }  // namespace vertisim::plugin

@@ -63,3 +63,24 @@ write_basic_package_version_file("${PROJECT_BINARY_DIR}/vertisimConfigVersion.cm
 install(FILES "${PROJECT_BINARY_DIR}/vertisimConfig.cmake" "${PROJECT_BINARY_DIR}/vertisimConfigVersion.cmake"
   cmake/VertisimPlugin.cmake DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/vertisim")
 install(EXPORT vertisimTargets NAMESPACE vertisim:: DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/vertisim")
+
+# What the docs point to, under <prefix>/share/vertisim: the docs and their figures, the ready
+# scenarios, and the sources of the plugins the tutorial and docs/plugins.md walk through (with
+# the tests of the reference plugins and a complete out-of-tree plugin project).
+set(VERTISIM_SHARE_DIR "${CMAKE_INSTALL_DATADIR}/vertisim")
+file(GLOB vertisim_docs CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/docs/*.md")
+install(FILES ${vertisim_docs} DESTINATION "${VERTISIM_SHARE_DIR}/docs")
+if(IS_DIRECTORY "${PROJECT_SOURCE_DIR}/docs/figures")
+  install(DIRECTORY docs/figures DESTINATION "${VERTISIM_SHARE_DIR}/docs")
+endif()
+file(GLOB vertisim_scenarios CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/scenarios/*.yaml")
+install(FILES ${vertisim_scenarios} DESTINATION "${VERTISIM_SHARE_DIR}/scenarios")
+foreach(example wind/basic aircraft/constant_power charger/constant_rate demand/poisson
+    dispatch/first_available dispatch/on_demand dispatch/optimized output/basic)
+  install(DIRECTORY plugins/${example}/ DESTINATION "${VERTISIM_SHARE_DIR}/examples/${example}")
+endforeach()
+install(FILES tests/plugins/plugin_test_support.hpp tests/plugins/constant_power_test.cpp
+  tests/plugins/constant_rate_test.cpp tests/plugins/poisson_test.cpp
+  tests/plugins/first_available_test.cpp tests/plugins/output_basic_test.cpp
+  DESTINATION "${VERTISIM_SHARE_DIR}/examples/tests")
+install(DIRECTORY tests/app/external_plugin/ DESTINATION "${VERTISIM_SHARE_DIR}/examples/external_plugin")

@@ -14,7 +14,23 @@ add_test(NAME external_plugin_build
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/external-plugin
     -DCLI=$<TARGET_FILE:vertisim>
     -P ${CMAKE_CURRENT_SOURCE_DIR}/external_plugin_test.cmake)
-set_tests_properties(external_plugin_build PROPERTIES TIMEOUT 600)
+set_tests_properties(external_plugin_build PROPERTIES TIMEOUT 600 ENVIRONMENT "VERTISIM_PLUGIN_PATH=")
+
+# An installed prefix, moved elsewhere, finds its own plugins and scenarios; the build-tree
+# binary keeps using the build tree.
+get_property(shipped_plugin_targets GLOBAL PROPERTY VERTISIM_SHIPPED_PLUGINS)
+set(shipped_plugin_files "")
+foreach(target IN LISTS shipped_plugin_targets)
+  string(APPEND shipped_plugin_files "$<TARGET_FILE_NAME:${target}>,")
+endforeach()
+add_test(NAME installed_prefix_moved
+  COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/installed-prefix
+    -DCLI=$<TARGET_FILE:vertisim>
+    -DSHIPPED_PLUGINS=${shipped_plugin_files}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/installed_prefix_test.cmake)
+set_tests_properties(installed_prefix_moved PROPERTIES TIMEOUT 600)
 
 # The child-process pool of `vertisim study` (and sweeps): limits, outcomes, interruption.
 add_executable(process_pool_test process_pool_test.cpp)

@@ -24,4 +24,21 @@ endif()
 
 run("${CLI}" validate "${SOURCE_DIR}/scenarios/monterey.yaml" --plugin-path "${WORK_DIR}/build"
     --set plugins.wind.plugin=wind.external_gust --set "plugins.wind.params={speed: 15 mph, gust: 3 mph}")
+
+# `cmake --install` puts the plugin into the prefix's plugin folder, where the prefix's own
+# binary finds it with no --plugin-path (this prefix lies inside the build tree: the install
+# layout still wins over the build tree).
+run(${CMAKE_COMMAND} --install "${WORK_DIR}/build")
+if(NOT EXISTS "${WORK_DIR}/prefix/lib/vertisim/plugins/libexternal_gust_wind.so")
+  message(FATAL_ERROR "the external plugin was not installed into the prefix's plugin folder")
+endif()
+run("${WORK_DIR}/prefix/bin/vertisim" plugins)
+if(NOT last_output MATCHES "wind.external_gust +wind +0.1.0 +[^\n]*/prefix/lib/vertisim/plugins/libexternal_gust_wind.so")
+  message(FATAL_ERROR "the installed external plugin is not listed by the installed binary:\n${last_output}")
+endif()
+if(last_output MATCHES "build tree")
+  message(FATAL_ERROR "the installed binary searched the build tree:\n${last_output}")
+endif()
+run("${WORK_DIR}/prefix/bin/vertisim" validate "${SOURCE_DIR}/scenarios/monterey.yaml"
+    --set plugins.wind.plugin=wind.external_gust --set "plugins.wind.params={speed: 15 mph, gust: 3 mph}")
 message(STATUS "external plugin built against the installed SDK and accepted by the host")

@@ -33,7 +33,7 @@
 // event.
 //
 // Parameters:
-//   max_wait:      5 min   longest wait of the first passenger of a trip (plain number: s)
+//   max_wait:      5 min   longest wait of the first passenger of a trip (plain number: min)
 //   charge_to:     100 %   target SoC of every charge
 //   top_up_below:  60 %    ready idle aircraft below this SoC top up
 //   keep_ready:    1       ready idle aircraft a top-up leaves at its vertiport

@@ -69,7 +69,7 @@ struct PluginManifest {
 
 using ManifestFn = const PluginManifest* (*)();
 
-// Builds the entry of plugin class T; T derives from one of the six kind interfaces, which
+// Builds the entry of plugin class T; T derives from one of the seven kind interfaces, which
 // define T::kind.
 template <class T>
 constexpr PluginEntry entry(const char* name, const char* version, const char* summary) {

@@ -590,8 +590,4 @@ std::string last_error_line(std::string_view text) {
   return std::string(last_error.empty() ? last : last_error);
 }
 
-std::filesystem::path current_executable() {
-  return std::filesystem::read_symlink("/proc/self/exe");
-}
-
 }  // namespace vertisim::app

@@ -124,9 +124,4 @@ std::string describe(const ProcessResult& result);
 // The line ProcessResult::last_error_line would hold for a log with this content.
 std::string last_error_line(std::string_view log_text);
 
-// The running executable (/proc/self/exe), for re-invoking vertisim as a child. Throws
-// std::filesystem::filesystem_error if it cannot be read. If the binary was replaced on disk
-// while running, Linux reports the old path with " (deleted)" appended.
-std::filesystem::path current_executable();
-
 }  // namespace vertisim::app

@@ -28,6 +28,7 @@
 #include "flight/flight_table.hpp"
 #include "geo/great_circle.hpp"
 #include "planning/plan_file.hpp"
+#include "plugin/search_path.hpp"
 #include "study/day_clustering.hpp"
 #include "study/flight_days.hpp"
 #include "study/study_database.hpp"
@@ -470,9 +471,18 @@ Cell opt_int(int v) {
   return v >= 0 ? Cell{static_cast<std::int64_t>(v)} : Cell{};
 }
 
+// This binary, which the planner processes re-run (plugin::running_executable). If it was
+// replaced on disk while running, Linux reports the old path with " (deleted)" appended.
+fs::path this_executable() {
+  fs::path exe = plugin::running_executable();
+  if (exe.empty())
+    throw std::runtime_error("cannot read /proc/self/exe to start planner processes");
+  return exe;
+}
+
 // The installed copy next to the executable's prefix first, then the source tree's.
 fs::path study_module(const std::string& name) {
-  const fs::path exe = current_executable();
+  const fs::path exe = this_executable();
   for (const fs::path& p : {exe.parent_path() / ".." / "share" / "vertisim" / name,
                             fs::path(VERTISIM_SOURCE_DIR) / "python" / name}) {
     if (fs::exists(p)) return p.lexically_normal();
@@ -767,7 +777,7 @@ void plan_stage(Study& st) {
         publish("plan.key", key + "\n");
         ProcessJob job;
         job.id = distance_label(cell.distance_m) + "-c" + std::to_string(c);
-        job.argv = {current_executable().string(), "--log-level", "warn"};
+        job.argv = {this_executable().string(), "--log-level", "warn"};
         for (const auto& f : catalog.folders()) {
           job.argv.push_back("--plugin-path");
           job.argv.push_back(f.folder.string());

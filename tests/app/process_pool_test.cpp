@@ -542,10 +542,4 @@ TEST(ProcessPool, Describe) {
   EXPECT_EQ(describe(r), "killed by signal 9 (Killed)");
 }
 
-TEST(ProcessPool, CurrentExecutable) {
-  const fs::path self = vertisim::app::current_executable();
-  EXPECT_TRUE(self.is_absolute());
-  EXPECT_TRUE(fs::is_regular_file(self)) << self;
-}
-
 }  // namespace

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 namespace vertisim::plugin {
 namespace {
 
@@ -82,6 +84,13 @@ TEST(SearchPath, APrefixInstalledInsideTheBuildTreeSearchesThePrefix) {
   ASSERT_EQ(path.size(), 1u);
   EXPECT_EQ(path[0].origin, "install prefix");
   EXPECT_EQ(path[0].folder, installed_plugin_folder(in.executable));
+}
+
+TEST(SearchPath, RunningExecutableIsThisTestBinary) {
+  const std::filesystem::path self = running_executable();
+  EXPECT_TRUE(self.is_absolute()) << self;
+  EXPECT_TRUE(std::filesystem::is_regular_file(self)) << self;
+  EXPECT_EQ(self.filename(), "plugin_test");
 }
 
 }  // namespace

@@ -3,17 +3,40 @@
 // Exit codes: 0 success, 1 the run failed (a plugin error, a failed audit, an output that could
 // not be written), 2 bad input (the command line or the scenario).
 
+#include <spdlog/pattern_formatter.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iostream>
+#include <string_view>
 
 #include "app/commands.hpp"
 #include "vertisim/sdk/params.hpp"
 
 namespace {
+
+constexpr std::string_view kHostLogger = "vertisim";
+
+// The %* of the log pattern: "[plugins.dispatch] " on a line a plugin logs (each plugin instance
+// logs through a logger named after its instance, plugin::make_plugin_logger, which shares the
+// host's sinks and so this formatter); nothing on the host's own lines.
+class InstanceTag final : public spdlog::custom_flag_formatter {
+ public:
+  void format(const spdlog::details::log_msg& msg, const std::tm&,
+              spdlog::memory_buf_t& dest) override {
+    const std::string_view name(msg.logger_name.data(), msg.logger_name.size());
+    if (name.empty() || name == kHostLogger) return;
+    dest.push_back('[');
+    dest.append(name.data(), name.data() + name.size());
+    dest.push_back(']');
+    dest.push_back(' ');
+  }
+  std::unique_ptr<spdlog::custom_flag_formatter> clone() const override {
+    return std::make_unique<InstanceTag>();
+  }
+};
 
 int fail(int code, const std::string& message) {
   std::fflush(stdout);
@@ -159,8 +182,11 @@ int main(int argc, char** argv) {
     return fail(2, std::string(e.what()) + " (see vertisim --help)");
   }
 
-  auto logger = spdlog::stderr_color_mt("vertisim");
-  logger->set_pattern("[%l] %v");
+  // "[info] message" from the host, "[debug] [plugins.dispatch] message" from a plugin.
+  auto logger = spdlog::stderr_color_mt(std::string(kHostLogger));
+  auto formatter = std::make_unique<spdlog::pattern_formatter>();
+  formatter->add_flag<InstanceTag>('*').set_pattern("[%l] %*%v");
+  logger->set_formatter(std::move(formatter));
   spdlog::set_default_logger(logger);
   spdlog::set_level(spdlog::level::from_str(global.log_level));
 

@@ -394,3 +394,17 @@ TEST(Cli, CompareRejectsAMalformedVariant) {
   EXPECT_EQ(bad_key.exit_code, 2) << bad_key.output;
   EXPECT_NE(bad_key.output.find("plugn"), std::string::npos) << bad_key.output;
 }
+
+// A plugin's log lines carry its instance name; the host's lines stay untagged.
+TEST(Cli, PluginLogLinesAreTaggedWithTheInstance) {
+  // All aircraft at A: dispatch.on_demand repositions one to B for B's first passengers, and
+  // logs it at debug.
+  const Result r = vertisim("run " + kDefaultScenario +
+                            " --no-outputs --log-level debug --set fleet.size=4"
+                            " --set 'fleet.placement={A: 4, B: 0}'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("\n[debug] [plugins.dispatch] reposition aircraft "), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("[debug] loaded plugin library "), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("[vertisim]"), std::string::npos) << r.output;
+}

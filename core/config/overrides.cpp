@@ -14,11 +14,7 @@ using sdk::ParamError;
 using sdk::ParamNode;
 using sdk::SourceMark;
 
-constexpr const char* kLabel = "--set";
-
-SourceMark at_column(std::size_t offset) {
-  return SourceMark{kLabel, 1, static_cast<int>(offset) + 1};
-}
+constexpr std::string_view kLabel = "--set";
 
 // Moves every mark on line 1 of the value `offset` columns to the right, so that it points into
 // the whole assignment rather than into the value alone.
@@ -51,8 +47,12 @@ std::string join_path(const std::string& parent, const std::string& component) {
 
 }  // namespace
 
-void apply_override(sdk::ParamNode& root, std::string_view assignment) {
-  const std::string hint = "in --set '" + std::string(assignment) + "'";
+void apply_override(sdk::ParamNode& root, std::string_view assignment, std::string_view label) {
+  const std::string hint =
+      label == kLabel ? "in --set '" + std::string(assignment) + "'" : std::string();
+  const auto at_column = [&](std::size_t offset) {
+    return SourceMark{std::string(label), 1, static_cast<int>(offset) + 1};
+  };
   const std::size_t equals = assignment.find('=');
   if (equals == std::string_view::npos) {
     throw ParamError(at_column(0), "", "expected key.path=value, found no '='", hint);
@@ -83,14 +83,15 @@ void apply_override(sdk::ParamNode& root, std::string_view assignment) {
   const std::size_t value_offset = equals + 1;
   ParamNode value;
   try {
-    value = parse_yaml(assignment.substr(value_offset), kLabel);
+    value = parse_yaml(assignment.substr(value_offset), std::string(label));
   } catch (const ParamError& e) {
     // Point into the whole assignment and name the key being set.
     SourceMark mark = e.mark();
     if (mark.line == 1) mark.column += static_cast<int>(value_offset);
     std::string where = path;
     if (!e.key_path().empty()) where = join_path(where, e.key_path());
-    throw ParamError(mark, where, e.problem(), e.hint().empty() ? hint : e.hint() + "; " + hint);
+    throw ParamError(mark, where, e.problem(),
+                     e.hint().empty() || hint.empty() ? e.hint() + hint : e.hint() + "; " + hint);
   }
   shift_marks(value, static_cast<int>(value_offset));
   if (value.mark.line == 0) value.mark = at_column(value_offset);  // empty value: null

@@ -11,7 +11,10 @@
 // appends. Errors (no '=', an empty path or path component, an index out of range, indexing into
 // a scalar, YAML syntax in the value) are sdk::ParamError with file label "--set", the column in
 // the assignment, and the key path up to the failing component. Values keep marks into the
-// assignment ("--set:1:<column>"), so later validation errors point at the override.
+// assignment ("--set:1:<column>"), so later validation errors point at the override. A caller
+// that applies overrides from elsewhere (a `vertisim compare` variant) passes its own `label`,
+// which then replaces "--set" in every mark and error (and the "in --set '...'" hint is left out:
+// the label names the assignment).
 
 #include <string_view>
 
@@ -19,6 +22,7 @@
 
 namespace vertisim::config {
 
-void apply_override(sdk::ParamNode& root, std::string_view assignment);
+void apply_override(sdk::ParamNode& root, std::string_view assignment,
+                    std::string_view label = "--set");
 
 }  // namespace vertisim::config

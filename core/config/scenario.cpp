@@ -472,8 +472,15 @@ std::string Scenario::as_yaml() const {
 }
 
 Scenario load_scenario(const fs::path& file, const std::vector<std::string>& overrides) {
+  std::vector<LabelledOverride> labelled;
+  for (const auto& assignment : overrides) labelled.push_back({assignment});
+  return load_scenario_labelled(file, labelled);
+}
+
+Scenario load_scenario_labelled(const fs::path& file,
+                                const std::vector<LabelledOverride>& overrides) {
   ParamNode document = load_yaml_file(file);
-  for (const auto& assignment : overrides) apply_override(document, assignment);
+  for (const auto& o : overrides) apply_override(document, o.assignment, o.label);
   const fs::path absolute = fs::absolute(file).lexically_normal();
   Scenario s = parse(std::move(document), file.string(), absolute.parent_path());
   s.source_file = absolute;

@@ -160,6 +160,16 @@ struct Scenario {
 Scenario load_scenario(const std::filesystem::path& file,
                        const std::vector<std::string>& overrides = {});
 
+// An override and the label its marks and errors carry instead of "--set" (overrides.hpp).
+struct LabelledOverride {
+  std::string assignment;
+  std::string label = "--set";
+};
+
+// As load_scenario, each override located under its own label.
+Scenario load_scenario_labelled(const std::filesystem::path& file,
+                                const std::vector<LabelledOverride>& overrides);
+
 // Validates a tree (after overrides). `file_label` names the source in errors about the document
 // as a whole; relative plugin paths are resolved against `base_folder` (empty: the working
 // directory).

@@ -101,7 +101,11 @@ struct CompareOptions {
 };
 
 // Runs the scenario once per variant (same seed and demand) and prints a side-by-side table of
-// fleet, flights, repositioning, energy, passenger wait and plan adherence; writes it as CSV.
+// fleet, flights, repositioning, energy, passenger wait and plan adherence, then every other
+// metric the dispatch policies report (metrics()); writes it as CSV. A variant that swaps a
+// slot's plugin gets that plugin's default params unless it sets them. Bad input in a variant
+// throws sdk::ParamError naming it, before any run; a variant whose run fails is marked failed
+// (with the reason) and the others run; returns 1 when any failed.
 int compare_command(const GlobalOptions& global, const ScenarioOptions& scenario,
                     const CompareOptions& options);
 

@@ -3,6 +3,7 @@
 // optimizer-driven dispatch.
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -27,13 +28,11 @@ std::string trim(std::string s) {
 std::vector<Variant> default_variants(const config::Scenario& base) {
   Variant heuristic{"on_demand", {}};
   if (base.dispatch.name != "dispatch.on_demand") {
-    heuristic.overrides = {"plugins.dispatch.plugin=dispatch.on_demand",
-                           "plugins.dispatch.params={}"};
+    heuristic.overrides = {"plugins.dispatch.plugin=dispatch.on_demand"};
   }
   Variant optimized{"optimized", {}};
   if (base.dispatch.name != "dispatch.optimized") {
-    optimized.overrides = {"plugins.dispatch.plugin=dispatch.optimized",
-                           "plugins.dispatch.params={}"};
+    optimized.overrides = {"plugins.dispatch.plugin=dispatch.optimized"};
   }
   return {heuristic, optimized};
 }
@@ -79,6 +78,79 @@ std::string cell(double v, const std::string& unit) {
   return buf;
 }
 
+// The label of a variant's override in marks and errors: the variant and the assignment.
+std::string override_label(const Variant& v, const std::string& assignment) {
+  return "variant '" + v.name + "', override '" + assignment + "'";
+}
+
+// A bad-input error met while loading a variant: kept when it points into one of the variant's
+// overrides (its label names the variant), else the variant is named in the hint.
+sdk::ParamError name_variant(const sdk::ParamError& e, const Variant& v) {
+  for (const std::string& a : v.overrides)
+    if (e.mark().file == override_label(v, a)) return e;
+  const std::string where = "in variant '" + v.name + "'";
+  return sdk::ParamError(e.mark(), e.key_path(), e.problem(),
+                         e.hint().empty() ? where : e.hint() + "; " + where);
+}
+
+// Every plugin slot of a scenario.
+std::vector<const config::PluginChoice*> plugin_slots(const config::Scenario& s) {
+  std::vector<const config::PluginChoice*> slots{&s.wind, &s.aircraft, &s.charger, &s.demand,
+                                                 &s.dispatch};
+  if (s.planner) slots.push_back(&*s.planner);
+  for (const auto& o : s.outputs) slots.push_back(&o);
+  return slots;
+}
+
+// The scenario of a variant: the base file, --set, the variant's overrides, --seed. A slot whose
+// plugin the variant swaps (plugins.dispatch.plugin=dispatch.optimized) gets the new plugin's
+// default params: the base's params, written for the old plugin, are reset to {} before the
+// variant's overrides, so params the variant sets itself still apply.
+config::Scenario load_variant(const ScenarioOptions& options, const config::Scenario& base,
+                              const Variant& v) {
+  auto overrides = [&](const std::vector<std::string>& resets) {
+    std::vector<config::LabelledOverride> all;
+    for (const std::string& a : options.overrides) all.push_back({a});
+    for (const std::string& r : resets) all.push_back({r, "variant '" + v.name + "', reset"});
+    for (const std::string& a : v.overrides) all.push_back({a, override_label(v, a)});
+    if (options.seed) all.push_back({"seed=" + std::to_string(*options.seed), "--seed"});
+    return all;
+  };
+  config::Scenario s = config::load_scenario_labelled(options.file, overrides({}));
+  std::vector<std::string> resets;
+  for (const config::PluginChoice* slot : plugin_slots(s))
+    for (const config::PluginChoice* was : plugin_slots(base))
+      if (slot->instance == was->instance && slot->name != was->name) {
+        spdlog::info("variant {}: {} is {} instead of {}; {} start from its defaults", v.name,
+                     slot->instance, slot->name, was->name, was->params_path);
+        resets.push_back(was->params_path + "={}");
+      }
+  if (resets.empty()) return s;
+  return config::load_scenario_labelled(options.file, overrides(resets));
+}
+
+// An error message on one line (an audit failure lists its findings on lines of their own).
+std::string one_line(const std::string& text) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] != '\n') {
+      out += text[i];
+      continue;
+    }
+    while (i + 1 < text.size() && (text[i + 1] == ' ' || text[i + 1] == '\t')) ++i;
+    if (i + 1 < text.size()) out += out.empty() || out.back() == ':' ? " " : "; ";
+  }
+  return out;
+}
+
+// A CSV field, quoted when it must be.
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + '"';
+}
+
 }  // namespace
 
 Variant parse_variant(const std::string& text) {
@@ -121,43 +193,85 @@ int compare_command(const GlobalOptions& global, const ScenarioOptions& scenario
                               "two variants are named '" + variants[i].name + "'");
 
   // Every variant is loaded (and its plugins configured) before the first runs, so a typo in
-  // the last one does not cost the runs of the others.
-  std::vector<config::Scenario> scenarios;
-  for (const Variant& v : variants) {
-    ScenarioOptions so = scenario_options;
-    so.overrides.insert(so.overrides.end(), v.overrides.begin(), v.overrides.end());
-    scenarios.push_back(load(so));
-  }
+  // the last one does not cost the runs of the others: bad input stops here (exit 2). Any other
+  // failure, here or in its run, marks the variant failed and the others go on.
   const plugin::PluginCatalog catalog = open_catalog(HostOptions{global.plugin_paths, true}, &base);
-  for (const config::Scenario& s : scenarios) load_plugins(catalog, s);
-
-  std::vector<std::map<std::string, sdk::Metric>> results;
+  std::vector<config::Scenario> scenarios;
+  std::vector<std::optional<std::string>> failed(variants.size());
   for (std::size_t i = 0; i < variants.size(); ++i) {
-    spdlog::info("variant {}: {}", variants[i].name, scenarios[i].dispatch.name);
-    ScenarioPlugins plugins = load_plugins(catalog, scenarios[i]);
-    RunOptions run;
-    run.write_outputs = options.variant_outputs;
-    run.output_dir = scenarios[i].output_dir / "compare" / variants[i].name;
-    const RunReport report = run_scenario(scenarios[i], plugins, run);
-    std::map<std::string, sdk::Metric> m;
-    for (const sdk::Metric& metric : report.summary.metrics) m[metric.name] = metric;
-    if (report.plan) m["plan.solve_s"] = {"plan.solve_s", report.plan->plan.solve_s, "s"};
-    results.push_back(std::move(m));
+    try {
+      scenarios.push_back(load_variant(scenario_options, base, variants[i]));
+      try {
+        load_plugins(catalog, scenarios.back());
+      } catch (const sdk::ParamError&) {
+        throw;
+      } catch (const std::exception& e) {
+        failed[i] = one_line(e.what());
+        spdlog::error("variant {} failed: {}", variants[i].name, *failed[i]);
+      }
+    } catch (const sdk::ParamError& e) {
+      throw name_variant(e, variants[i]);
+    }
   }
 
-  // The table: one row per metric any variant reports, one column per variant.
-  std::vector<std::vector<std::string>> table;
-  std::vector<std::string> header{
-      "",
+  std::vector<std::map<std::string, sdk::Metric>> results(variants.size());
+  std::vector<std::string> plugin_metrics;  // names, in order of first appearance
+  for (std::size_t i = 0; i < variants.size(); ++i) {
+    if (failed[i]) continue;
+    spdlog::info("variant {}: {}", variants[i].name, scenarios[i].dispatch.name);
+    try {
+      ScenarioPlugins plugins = load_plugins(catalog, scenarios[i]);
+      RunOptions run;
+      run.write_outputs = options.variant_outputs;
+      run.output_dir = scenarios[i].output_dir / "compare" / variants[i].name;
+      const RunReport report = run_scenario(scenarios[i], plugins, run);
+      std::map<std::string, sdk::Metric> m;
+      for (const sdk::Metric& metric : report.summary.metrics) m[metric.name] = metric;
+      if (report.plan) m["plan.solve_s"] = {"plan.solve_s", report.plan->plan.solve_s, "s"};
+      // The policy's metrics() are in the summary too; asked again for their names alone.
+      for (const sdk::Metric& metric : plugins.dispatch.call(
+               "metrics", [](const sdk::DispatchPolicy& d) { return d.metrics(); }))
+        if (std::find(plugin_metrics.begin(), plugin_metrics.end(), metric.name) ==
+            plugin_metrics.end())
+          plugin_metrics.push_back(metric.name);
+      results[i] = std::move(m);
+    } catch (const std::exception& e) {
+      failed[i] = one_line(e.what());
+      spdlog::error("variant {} failed: {}", variants[i].name, *failed[i]);
+    }
+  }
+
+  // The rows: the metrics of kRows, then the plugins' own metrics, each when any variant has it.
+  struct TableRow {
+    std::string metric, label;
   };
+  std::vector<TableRow> rows;
+  auto reported = [&](const std::string& metric) {
+    for (const auto& m : results)
+      if (m.count(metric)) return true;
+    return false;
+  };
+  for (const Row& r : kRows)
+    if (reported(r.metric)) rows.push_back({r.metric, r.label});
+  for (const std::string& name : plugin_metrics) {
+    const bool listed = std::any_of(std::begin(kRows), std::end(kRows),
+                                    [&](const Row& r) { return name == r.metric; });
+    if (!listed && reported(name)) rows.push_back({name, name});
+  }
+  const bool any_failed =
+      std::any_of(failed.begin(), failed.end(), [](const auto& f) { return f.has_value(); });
+
+  // The table: one row per metric, one column per variant.
+  std::vector<std::vector<std::string>> table;
+  std::vector<std::string> header{""};
   for (const Variant& v : variants) header.push_back(v.name);
   table.push_back(header);
-  std::vector<const Row*> rows;
-  for (const Row& r : kRows) {
-    bool any = false;
-    for (const auto& m : results) any = any || m.count(r.metric);
-    if (!any) continue;
-    rows.push_back(&r);
+  if (any_failed) {
+    std::vector<std::string> line{"status"};
+    for (const auto& f : failed) line.push_back(f ? "failed" : "ok");
+    table.push_back(line);
+  }
+  for (const TableRow& r : rows) {
     std::vector<std::string> line{r.label};
     for (const auto& m : results) {
       const auto it = m.find(r.metric);
@@ -176,6 +290,8 @@ int compare_command(const GlobalOptions& global, const ScenarioOptions& scenario
       std::printf("  %*s", static_cast<int>(width[c]), line[c].c_str());
     std::printf("\n");
   }
+  for (std::size_t i = 0; i < variants.size(); ++i)
+    if (failed[i]) std::printf("  %s failed: %s\n", variants[i].name.c_str(), failed[i]->c_str());
 
   const fs::path csv = options.output.empty() ? base.output_dir / "compare.csv" : options.output;
   std::error_code ec;
@@ -184,21 +300,33 @@ int compare_command(const GlobalOptions& global, const ScenarioOptions& scenario
   out.stream().precision(17);
   out.stream() << "metric,unit";
   for (const Variant& v : variants) out.stream() << ',' << v.name;
+  out.stream() << "\nstatus,";
+  for (const auto& f : failed) out.stream() << ',' << (f ? csv_field("failed: " + *f) : "ok");
   out.stream() << '\n';
-  for (const Row* r : rows) {
+  for (const TableRow& r : rows) {
     std::string unit;
     for (const auto& m : results)
-      if (auto it = m.find(r->metric); it != m.end()) unit = it->second.unit;
-    out.stream() << r->metric << ',' << unit;
+      if (auto it = m.find(r.metric); it != m.end()) unit = it->second.unit;
+    out.stream() << r.metric << ',' << unit;
     for (const auto& m : results) {
       out.stream() << ',';
-      if (auto it = m.find(r->metric); it != m.end()) out.stream() << it->second.value;
+      if (auto it = m.find(r.metric); it != m.end()) out.stream() << it->second.value;
     }
     out.stream() << '\n';
   }
   out.commit();
   std::printf("table in %s\n", csv.string().c_str());
-  return 0;
+  if (!any_failed) return 0;
+  std::string names;
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < variants.size(); ++i)
+    if (failed[i]) {
+      names += (count++ ? ", " : "") + variants[i].name;
+    }
+  std::fflush(stdout);
+  std::fprintf(stderr, "vertisim: error: %zu of %zu variants failed: %s\n", count, variants.size(),
+               names.c_str());
+  return 1;
 }
 
 }  // namespace vertisim::app

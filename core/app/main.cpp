@@ -157,6 +157,13 @@ int main(int argc, char** argv) {
                       "CSV file of the table (default: <outputs.dir>/compare.csv)");
   compare->add_flag("--variant-outputs", compare_options.variant_outputs,
                     "Also write each variant's outputs to <outputs.dir>/compare/<variant>/");
+  compare->footer(
+      "Each variant is the scenario with --set, then the variant's assignments, in order. When a "
+      "variant swaps the plugin of a slot (plugins.dispatch.plugin=dispatch.optimized) and does "
+      "not set that slot's params itself, the params are reset to the new plugin's defaults "
+      "(params keys the variant does set apply on top of them). Bad input in any variant stops "
+      "compare before the first run (exit 2); a variant whose run fails is marked failed, with its "
+      "reason, in the table and the CSV, the others still run, and compare exits 1.");
 
   CLI::App* study =
       cli.add_subcommand("study",

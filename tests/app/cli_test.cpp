@@ -383,6 +383,115 @@ TEST(Cli, CompareTabulatesHeuristicAndOptimizedSideBySide) {
   EXPECT_NE(table.find("\npassengers.unserved,1,0,0\n"), std::string::npos) << table;
   // The heuristic has no plan: its adherence cells are empty.
   EXPECT_NE(table.find("\nplan.flights.planned,1,,"), std::string::npos) << table;
+  // Both ran: the status row says so.
+  EXPECT_NE(table.find("\nstatus,,ok,ok\n"), std::string::npos) << table;
+  EXPECT_EQ(r.output.find("  status "), std::string::npos) << r.output;
+}
+
+// The policy's own metrics() beyond the fixed rows get a row each, named by the metric, after
+// the fixed rows in the order the policy reports them; blank (CSV) or '-' (table) for a variant
+// whose policy does not report them.
+TEST(Cli, CompareListsEveryMetricThePoliciesReport) {
+  const TempFolder folder("compare-metrics");
+  const fs::path csv = folder.path() / "table.csv";
+  const Result r = vertisim("compare " + kDefaultScenario + kCoarsePlan + " -o " + csv.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string table = read(csv);
+  std::size_t last = table.find("\nsimulation.wall_s,s,");
+  ASSERT_NE(last, std::string::npos) << table;
+  // dispatch.optimized's metrics() in its own order (plugins/dispatch/optimized/optimized.cpp).
+  for (const char* row :
+       {"\nplan.fleet,1,,", "\nplan.flights.flown,1,,", "\nplan.flights.after_horizon,1,,",
+        "\nplan.late_flights,1,,", "\nplan.charges.planned,1,,", "\nplan.charges.started,1,,",
+        "\nplan.rejected_commands,1,,0\n", "\nplan.tasks_without_rotation,1,,"}) {
+    const std::size_t at = table.find(row);
+    ASSERT_NE(at, std::string::npos) << row << "\n" << table;
+    EXPECT_GT(at, last) << row << "\n" << table;
+    last = at;
+  }
+  // One row per metric: the fixed rows it already has are not repeated.
+  EXPECT_EQ(table.find("plan.flights.planned"), table.rfind("plan.flights.planned")) << table;
+  for (const char* row :
+       {"  plan.late_flights ", "  plan.charges.planned ", "  plan.rejected_commands "})
+    EXPECT_NE(r.output.find(row), std::string::npos) << row << "\n" << r.output;
+  const auto line = r.output.find("  plan.fleet ");
+  ASSERT_NE(line, std::string::npos) << r.output;
+  const std::string fleet_row = r.output.substr(line, r.output.find('\n', line) - line);
+  EXPECT_NE(fleet_row.find(" - "), std::string::npos) << fleet_row;  // on_demand: none
+}
+
+// A variant that swaps the dispatch plugin without setting its params flies the new plugin with
+// its defaults: the base scenario's dispatch.on_demand params (max_wait, charge_to, ...) are not
+// handed to dispatch.optimized, which would refuse them.
+TEST(Cli, CompareResetsTheParamsOfAPluginAVariantSwaps) {
+  const TempFolder folder("compare-swap");
+  const fs::path csv = folder.path() / "table.csv";
+  const Result r = vertisim("compare " + kDefaultScenario + kCoarsePlan +
+                            " --variant 'heuristic: fleet.size=32'"
+                            " --variant 'plan: plugins.dispatch.plugin=dispatch.optimized'"
+                            " -o " +
+                            csv.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("plugins.dispatch.params start from its defaults"), std::string::npos)
+      << r.output;
+  const std::string table = read(csv);
+  EXPECT_EQ(table.rfind("metric,unit,heuristic,plan\nstatus,,ok,ok\n", 0), 0u) << table;
+  EXPECT_NE(table.find("\nplan.flights.pending_at_end,1,,0\n"), std::string::npos) << table;
+  EXPECT_NE(table.find("\npassengers.unserved,1,0,0\n"), std::string::npos) << table;
+
+  // Params the variant sets itself apply on top of the new plugin's defaults: an on_demand key
+  // is then refused by dispatch.optimized, located in that variant's override.
+  const Result own = vertisim("compare " + kDefaultScenario +
+                              " --variant 'plan: plugins.dispatch.plugin=dispatch.optimized;"
+                              " plugins.dispatch.params.max_wait=5 min'");
+  EXPECT_EQ(own.exit_code, 2) << own.output;
+  EXPECT_NE(own.output.find("variant 'plan', override 'plugins.dispatch.params.max_wait=5 "
+                            "min':1:25: plugins.dispatch.params.max_wait: unknown key 'max_wait'"),
+            std::string::npos)
+      << own.output;
+}
+
+// One variant's run fails (its plan folder has no plan.json): the other still runs and is
+// tabulated, the failed column says so with the reason, in the table and the CSV, and the
+// command exits 1.
+TEST(Cli, CompareRunsTheOtherVariantsWhenOneFails) {
+  const TempFolder folder("compare-failed");
+  const fs::path csv = folder.path() / "table.csv";
+  const std::string nowhere = (folder.path() / "nowhere").string();
+  const Result r = vertisim("compare " + kDefaultScenario + kCoarsePlan +
+                            " --variant 'broken: plugins.dispatch.plugin=dispatch.optimized;"
+                            " planning.plan=" +
+                            nowhere + "' --variant 'heuristic: fleet.size=32' -o " + csv.string());
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  const std::string reason = "variant 'broken', override 'planning.plan=" + nowhere +
+                             "':1:15: planning.plan: no plan.json in '" + nowhere + "'";
+  const auto status = r.output.find("\n  status ");
+  ASSERT_NE(status, std::string::npos) << r.output;
+  const std::string status_row = r.output.substr(status, r.output.find('\n', status + 1) - status);
+  EXPECT_NE(status_row.find(" failed "), std::string::npos) << status_row;
+  EXPECT_NE(status_row.find(" ok"), std::string::npos) << status_row;
+  EXPECT_NE(r.output.find("\n  broken failed: " + reason), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("vertisim: error: 1 of 2 variants failed: broken"), std::string::npos)
+      << r.output;
+  const std::string table = read(csv);
+  EXPECT_EQ(table.rfind("metric,unit,broken,heuristic\nstatus,,\"failed: " + reason, 0), 0u)
+      << table;
+  EXPECT_NE(table.find("\",ok\n"), std::string::npos) << table;
+  EXPECT_NE(table.find("\nfleet.size,1,,32\n"), std::string::npos) << table;
+  EXPECT_NE(table.find("\npassengers.unserved,1,,0\n"), std::string::npos) << table;
+}
+
+TEST(Cli, CompareHelpStatesTheParamsRuleOfASwappedPlugin) {
+  const Result r = vertisim("compare --help");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  std::string text = r.output;  // CLI11 may wrap the footer: compare without line breaks
+  for (auto& c : text)
+    if (c == '\n') c = ' ';
+  EXPECT_NE(text.find("When a variant swaps the plugin of a slot"), std::string::npos) << r.output;
+  EXPECT_NE(text.find("does not set that slot's params itself, the params are reset to the new "
+                      "plugin's defaults"),
+            std::string::npos)
+      << r.output;
 }
 
 TEST(Cli, CompareRejectsAMalformedVariant) {
@@ -393,6 +502,43 @@ TEST(Cli, CompareRejectsAMalformedVariant) {
                                   " --variant 'a: plugins.dispatch.plugn=x' --variant 'b: seed=3'");
   EXPECT_EQ(bad_key.exit_code, 2) << bad_key.output;
   EXPECT_NE(bad_key.output.find("plugn"), std::string::npos) << bad_key.output;
+}
+
+// An error in a variant's override names the variant and the assignment, with the column in it;
+// one elsewhere (in the scenario file) that the variant causes names the variant in its hint.
+TEST(Cli, CompareNamesTheVariantInItsErrors) {
+  const Result key = vertisim("compare " + kDefaultScenario +
+                              " --variant 'a: plugins.dispatch.plugn=x' --variant 'b: seed=3'");
+  EXPECT_EQ(key.exit_code, 2) << key.output;
+  EXPECT_NE(
+      key.output.find("vertisim: error: variant 'a', override 'plugins.dispatch.plugn=x':1:18:"
+                      " plugins.dispatch.plugn: unknown key 'plugn'; did you mean 'plugin'?"),
+      std::string::npos)
+      << key.output;
+  const Result value =
+      vertisim("compare " + kDefaultScenario + " --variant 'b: seed=3; fleet.size=many'");
+  EXPECT_EQ(value.exit_code, 2) << value.output;
+  EXPECT_NE(value.output.find("variant 'b', override 'fleet.size=many':1:12: fleet.size: expected "
+                              "an integer, found 'many'"),
+            std::string::npos)
+      << value.output;
+  const Result syntax =
+      vertisim("compare " + kDefaultScenario + " --variant 'c: fleet.placement={A: 3'");
+  EXPECT_EQ(syntax.exit_code, 2) << syntax.output;
+  EXPECT_NE(syntax.output.find("variant 'c', override 'fleet.placement={A: 3':1:17: "
+                               "fleet.placement: invalid YAML"),
+            std::string::npos)
+      << syntax.output;
+  const Result elsewhere =
+      vertisim("compare " + kDefaultScenario + " --variant 'd: fleet.size=40'");
+  EXPECT_EQ(elsewhere.exit_code, 2) << elsewhere.output;
+  EXPECT_NE(elsewhere.output.find("monterey.yaml:"), std::string::npos) << elsewhere.output;
+  EXPECT_NE(elsewhere.output.find("fleet.size is 40"), std::string::npos) << elsewhere.output;
+  EXPECT_NE(elsewhere.output.find("; in variant 'd'"), std::string::npos) << elsewhere.output;
+  // A plain --set keeps its label.
+  const Result set = vertisim("validate " + kDefaultScenario + " --set fleet.size=many");
+  EXPECT_NE(set.output.find("--set:1:12: fleet.size: expected an integer"), std::string::npos)
+      << set.output;
 }
 
 // A plugin's log lines carry its instance name; the host's lines stay untagged.

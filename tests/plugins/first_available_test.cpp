@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "plugin_test_support.hpp"
+#include "vertisim/sdk/testing.hpp"
 
 namespace vertisim::plugins {
 namespace {
@@ -18,75 +19,9 @@ using test::params_map;
 constexpr int A = 0;
 constexpr int B = 1;
 
-// Two vertiports with one charger each, and a fleet the test places. Every flight uses 30 % SoC;
+// The SDK test kit's fake: vertiports A and B with one charger each; every flight uses 30 % SoC;
 // accepted commands change the aircraft's state as the host would.
-class FakeNetwork final : public sdk::NetworkView, public sdk::CommandSink {
- public:
-  FakeNetwork() {
-    network_.vertiports = {{"A", "Alpha", {}, 1, 4, 1}, {"B", "Beta", {}, 1, 4, 1}};
-    spec_ = {1782.0, 100.0, 4, 160 * 3.6e6, 0.2, 67.0};
-  }
-
-  void add_aircraft(int vertiport, double soc, AircraftState state = AircraftState::idle) {
-    sdk::AircraftStatus a;
-    a.id = static_cast<int>(fleet.size());
-    a.state = state;
-    a.vertiport = vertiport;
-    a.soc = soc;
-    fleet.push_back(a);
-  }
-
-  // NetworkView
-  double now_s() const override { return 600.0; }
-  const sdk::NetworkInfo& network() const override { return network_; }
-  const sdk::AircraftSpec& aircraft_spec() const override { return spec_; }
-  int aircraft_count() const override { return static_cast<int>(fleet.size()); }
-  sdk::AircraftStatus aircraft(int id) const override { return fleet.at(id); }
-  int waiting_passengers(int origin, int destination) const override {
-    return waiting[origin][destination];
-  }
-  double longest_waiting_since_s(int origin, int destination) const override {
-    return waiting[origin][destination] > 0 ? 0.0 : NAN;
-  }
-  sdk::FlightEstimate estimate_flight(int, int, int, double) const override {
-    return {1500.0, 0.3 * spec_.battery_capacity_j, 0.3};
-  }
-  int free_chargers(int vertiport) const override { return chargers[vertiport]; }
-  double charge_time_s(double from, double to) const override { return (to - from) * 1800.0; }
-  const std::vector<sdk::PassengerRequest>& demand() const override { return demand_; }
-
-  // CommandSink
-  sdk::CommandResult fly(const sdk::FlyCommand& command) override {
-    flights.push_back(command);
-    if (!reject_reason.empty()) return {false, reject_reason};
-    sdk::AircraftStatus& a = fleet.at(command.aircraft);
-    a.state = AircraftState::flying;
-    a.vertiport = -1;
-    a.destination = command.destination;
-    return {true, ""};
-  }
-  sdk::CommandResult charge(const sdk::ChargeCommand& command) override {
-    charges.push_back(command);
-    if (!reject_reason.empty()) return {false, reject_reason};
-    sdk::AircraftStatus& a = fleet.at(command.aircraft);
-    --chargers[a.vertiport];
-    a.state = AircraftState::charging;
-    return {true, ""};
-  }
-  void wake_at(double) override {}
-
-  std::vector<sdk::AircraftStatus> fleet;
-  int waiting[2][2] = {{0, 0}, {0, 0}};
-  int chargers[2] = {1, 1};
-  std::string reject_reason;  // non-empty: reject every command with it
-  std::vector<sdk::FlyCommand> flights;
-  std::vector<sdk::ChargeCommand> charges;
-
- private:
-  sdk::NetworkInfo network_;
-  sdk::AircraftSpec spec_;
-  std::vector<sdk::PassengerRequest> demand_;
-};
+using sdk::testing::FakeNetwork;
 
 const sdk::NetworkEvent kArrival{sdk::NetworkEventType::passenger_arrived, 600.0, -1, A, B};
 

@@ -4,7 +4,9 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <optional>
 
 namespace vertisim::sdk {
 
@@ -57,14 +59,10 @@ ParamNode& ParamNode::set(std::string key, ParamNode value) {
 
 const char* to_string(ParamNode::Type type) {
   switch (type) {
-    case ParamNode::Type::null:
-      return "nothing";
-    case ParamNode::Type::scalar:
-      return "a scalar";
-    case ParamNode::Type::sequence:
-      return "a list";
-    case ParamNode::Type::map:
-      return "a map";
+    case ParamNode::Type::null: return "nothing";
+    case ParamNode::Type::scalar: return "a scalar";
+    case ParamNode::Type::sequence: return "a list";
+    case ParamNode::Type::map: return "a map";
   }
   return "unknown";
 }
@@ -238,11 +236,97 @@ const ParamNode& expect_scalar(const ParamNode& n, const std::string& path,
   return n;
 }
 
+// A plain number: the range as it is.
 void check_range(const ParamNode& n, const std::string& path, double value, Range range) {
   if (value < range.min || value > range.max) {
     throw ParamError(n.mark, path, "value " + format_number(value) + " is out of range",
-                     "expected " + describe_range(range) + " (in SI units)");
+                     "expected " + describe_range(range));
   }
+}
+
+// The SI unit a Range of `dimension` is in, as the user would write it ("" for fractions and
+// plain numbers).
+std::string_view si_symbol(Dimension dimension) {
+  switch (dimension) {
+    case Dimension::length: return "m";
+    case Dimension::speed: return "m/s";
+    case Dimension::time: return "s";
+    case Dimension::energy: return "J";
+    case Dimension::power: return "W";
+    case Dimension::mass: return "kg";
+    case Dimension::angle: return "rad";
+    case Dimension::area: return "m2";
+    case Dimension::areal_density: return "kg/m2";
+    case Dimension::fraction:
+    case Dimension::dimensionless: return "";
+  }
+  return "";
+}
+
+// A bound converted to another unit: exact when short, else 6 significant digits.
+std::string format_converted(double v) {
+  std::string exact = format_number(v);
+  if (exact.size() <= 10) return exact;
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+// "between 0 and 1440 min (0 and 86400 s)": the range in the unit the value was written in (or
+// read in, for a plain number), followed by SI when that unit is not SI.
+std::string describe_range_in(Range r, const UnitInfo& unit) {
+  const auto in_unit = [&](double si) { return format_converted(si / unit.to_si); };
+  const bool lo = std::isfinite(r.min);
+  const bool hi = std::isfinite(r.max);
+  const std::string symbol = " " + std::string(unit.symbol);
+  const std::string_view si = si_symbol(unit.dimension);
+  const std::string si_suffix = si.empty() ? std::string() : " " + std::string(si);
+  if (unit.to_si == 1.0) return describe_range(r) + symbol;
+  if (lo && hi) {
+    return "between " + in_unit(r.min) + " and " + in_unit(r.max) + symbol + " (" +
+           format_number(r.min) + " and " + format_number(r.max) + si_suffix + ")";
+  }
+  if (lo)
+    return "at least " + in_unit(r.min) + symbol + " (" + format_number(r.min) + si_suffix + ")";
+  if (hi)
+    return "at most " + in_unit(r.max) + symbol + " (" + format_number(r.max) + si_suffix + ")";
+  return "any value";
+}
+
+// The unit written after the number in `text` ("5 min" -> "min"), else `plain_unit`.
+std::optional<UnitInfo> written_unit(std::string_view text, std::string_view plain_unit) {
+  std::size_t i = 0;
+  while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+  if (i < text.size() && text[i] == '+') ++i;
+  double ignored = 0.0;
+  const auto [end, ec] = std::from_chars(text.data() + i, text.data() + text.size(), ignored);
+  if (ec != std::errc()) return find_unit(plain_unit);
+  std::string_view rest(end, static_cast<std::size_t>(text.data() + text.size() - end));
+  while (!rest.empty() && std::isspace(static_cast<unsigned char>(rest.front())))
+    rest.remove_prefix(1);
+  while (!rest.empty() && std::isspace(static_cast<unsigned char>(rest.back())))
+    rest.remove_suffix(1);
+  return find_unit(rest.empty() ? plain_unit : rest);
+}
+
+std::string trimmed(std::string_view s) {
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
+  return std::string(s);
+}
+
+// A value written with a unit (or a plain number read in `plain_unit`): the error quotes the value
+// as written and gives the range in that unit, and in SI when that unit is not SI.
+void check_range_written(const ParamNode& n, const std::string& path, double value_si, Range range,
+                         std::string_view plain_unit) {
+  if (value_si >= range.min && value_si <= range.max) return;
+  const auto unit = written_unit(n.scalar, plain_unit);
+  if (!unit) {
+    check_range(n, path, value_si, range);
+    return;
+  }
+  throw ParamError(n.mark, path, "value " + trimmed(n.scalar) + " is out of range",
+                   "expected " + describe_range_in(range, *unit));
 }
 
 double read_number(const ParamNode& n, const std::string& path, Range range) {
@@ -285,7 +369,10 @@ double read_quantity(const ParamNode& n, const std::string& path, Dimension dime
   const auto q = parse_quantity(n.scalar, dimension, plain_unit, &why);
   if (!q)
     throw ParamError(n.mark, path, "expected " + expected + ", found " + quoted(n.scalar), why);
-  check_range(n, path, q->value_si, range);
+  if (dimension == Dimension::dimensionless)
+    check_range(n, path, q->value_si, range);
+  else
+    check_range_written(n, path, q->value_si, range, plain_unit);
   return q->value_si;
 }
 
@@ -388,6 +475,8 @@ double Params::fraction(std::string_view key, double fallback, Range range) cons
                        "expected a fraction such as 0.2 or '20 %', found " + quoted(n->scalar),
                        why);
     v = q->value_si;
+    check_range_written(*n, path, v, range, "%");
+    return v;
   }
   check_range(*n, path, v, range);
   return v;

@@ -374,26 +374,27 @@ TEST(ScenarioErrors, WrongDimension) {
 TEST(ScenarioErrors, OutOfRange) {
   EXPECT_EQ(error_in(replace(kValid, "lat: 36.587", "lat: 95")),
             "s.yaml:10:23: network.vertiports.0.position.lat: value 95 is out of range; expected "
-            "between -90 and 90 (in SI units)");
+            "between -90 and 90");
   EXPECT_EQ(error_in(replace(kValid, "lon: -121.843", "lon: -181")),
             "s.yaml:10:36: network.vertiports.0.position.lon: value -181 is out of range; "
-            "expected between -180 and 180 (in SI units)");
+            "expected between -180 and 180");
   EXPECT_EQ(error_in(replace(kValid, "size: 8", "size: 0")),
-            "s.yaml:17:9: fleet.size: value 0 is out of range; expected between 1 and 2147483647 "
-            "(in SI units)");
+            "s.yaml:17:9: fleet.size: value 0 is out of range; expected between 1 and 2147483647");
   EXPECT_EQ(error_in(replace(kValid, "horizon: 24 h", "horizon: 0 h")),
-            "s.yaml:5:10: horizon: value 0 is out of range; expected at least 0.001 (in SI units)");
+            "s.yaml:5:10: horizon: value 0 h is out of range; expected at least 2.77778e-07 h "
+            "(0.001 s)");
   EXPECT_EQ(error_in(replace(kValid, "fato_pads: 1", "fato_pads: 0")),
             "s.yaml:11:18: network.vertiports.0.fato_pads: value 0 is out of range; expected "
-            "between 1 and 2147483647 (in SI units)");
+            "between 1 and 2147483647");
   EXPECT_EQ(error_in(replace(kValid, "initial_soc: 100 %", "initial_soc: 120 %")),
-            "s.yaml:18:16: fleet.initial_soc: value 1.2 is out of range; expected between 0 and 1 "
-            "(in SI units)");
+            "s.yaml:18:16: fleet.initial_soc: value 120 % is out of range; expected between 0 and "
+            "100 % (0 and 1)");
   EXPECT_EQ(error_in(replace(kValid, "seed: 42", "seed: -1")),
-            "s.yaml:3:7: seed: value -1 is out of range; expected at least 0 (in SI units)");
-  EXPECT_EQ(error_in(replace(kValid, "distance: 80 mi", "distance: 0 mi")),
-            "s.yaml:15:54: network.vertiports.1.from.distance: value 0 is out of range; expected "
-            "at least 1 (in SI units)");
+            "s.yaml:3:7: seed: value -1 is out of range; expected at least 0");
+  EXPECT_EQ(
+      error_in(replace(kValid, "distance: 80 mi", "distance: 0 mi")),
+      "s.yaml:15:54: network.vertiports.1.from.distance: value 0 mi is out of range; expected "
+      "at least 0.000621371 mi (1 m)");
   EXPECT_EQ(error_in(replace(kValid, "chargers: 6", "chargers: 9")),
             "s.yaml:13:17: network.vertiports.0.chargers: 9 chargers but only 8 parking pads; "
             "each charger serves one parking pad: chargers must be at most parking_pads");
@@ -475,7 +476,7 @@ TEST(ScenarioErrors, PlacementSumMismatch) {
             "counts must add up to the fleet size");
   EXPECT_EQ(error_in(replace(kValid, "placement: {A: 5, B: 3}", "placement: {A: 5, B: -3}")),
             "s.yaml:19:24: fleet.placement.B: value -3 is out of range; expected between 0 and "
-            "2147483647 (in SI units)");
+            "2147483647");
 }
 
 TEST(ScenarioErrors, PlacementUnknownId) {
@@ -570,7 +571,7 @@ TEST(ScenarioFile, LoadResolvesPluginPathsAgainstTheScenarioFolder) {
   EXPECT_EQ(error_of([&] { load_scenario(bad); }),
             bad.string() +
                 ":10:23: network.vertiports.0.position.lat: value 95 is out of range; expected "
-                "between -90 and 90 (in SI units)");
+                "between -90 and 90");
 }
 
 TEST(ScenarioFile, NotFound) {

@@ -137,8 +137,8 @@ TEST(Params, PathsAndMarks) {
   EXPECT_EQ(error_of([&] {
               gust.quantity("speed", "1 mph", {0.0, 1.0});
             }),
-            "p.yaml:3:12: plugins.wind.params.gust.speed: value 2.2352 is out of range; "
-            "expected between 0 and 1 (in SI units)");
+            "p.yaml:3:12: plugins.wind.params.gust.speed: value 5 mph is out of range; "
+            "expected between 0 and 2.23694 mph (0 and 1 m/s)");
 }
 
 TEST(Params, ViewOfANonMapIsAnError) {
@@ -209,18 +209,17 @@ TEST(Params, Number) {
   EXPECT_EQ(error_of([&] {
               v.number("x", 0.0, {0.0, 1.0});
             }),
-            "p.yaml:1:4: a.x: value 2.5 is out of range; expected between 0 and 1 (in SI units)");
+            "p.yaml:1:4: a.x: value 2.5 is out of range; expected between 0 and 1");
   EXPECT_EQ(error_of([&] { v.number("x", 0.0, {3.0}); }),
-            "p.yaml:1:4: a.x: value 2.5 is out of range; expected at least 3 (in SI units)");
+            "p.yaml:1:4: a.x: value 2.5 is out of range; expected at least 3");
   EXPECT_EQ(error_of([&] {
               v.number("neg", 0.0, {-1e300, -4.0});
             }),
-            "p.yaml:2:6: a.neg: value -3 is out of range; expected between -1e+300 and -4 (in SI "
-            "units)");
+            "p.yaml:2:6: a.neg: value -3 is out of range; expected between -1e+300 and -4");
   EXPECT_EQ(error_of([&] {
               v.number("neg", 0.0, {-std::numeric_limits<double>::infinity(), -4.0});
             }),
-            "p.yaml:2:6: a.neg: value -3 is out of range; expected at most -4 (in SI units)");
+            "p.yaml:2:6: a.neg: value -3 is out of range; expected at most -4");
   EXPECT_EQ(error_of([&] { v.number("word", 0.0); }),
             "p.yaml:4:7: a.word: expected a number, found 'abc'");
   EXPECT_EQ(error_of([&] { v.number("twice", 0.0); }),
@@ -258,7 +257,7 @@ TEST(Params, Integer) {
   EXPECT_EQ(error_of([&] {
               v.require_integer("n", {1, 4});
             }),
-            "p.yaml:1:4: a.n: value 8 is out of range; expected between 1 and 4 (in SI units)");
+            "p.yaml:1:4: a.n: value 8 is out of range; expected between 1 and 4");
   EXPECT_EQ(error_of([&] { v.require_integer("absent"); }),
             "p.yaml:1:1: a.absent: missing required key 'absent'; expected an integer");
 }
@@ -304,8 +303,7 @@ TEST(Params, QuantityWithUnits) {
   EXPECT_EQ(error_of([&] {
               v.quantity("fast", "1 m/s", {0.0, 10.0});
             }),
-            "p.yaml:4:7: x.fast: value 20 is out of range; expected between 0 and 10 (in SI "
-            "units)");
+            "p.yaml:4:7: x.fast: value 20 m/s is out of range; expected between 0 and 10 m/s");
   EXPECT_EQ(error_of([&] { v.quantity("bad", "150 mph"); }),
             "p.yaml:5:6: x.bad: expected a speed such as '1 mph', found '25 furlongs/h'; unknown "
             "unit 'furlongs/h' for a speed (known: m/s, km/h, kph, mph, kt, kn, ft/s, ft/min, "
@@ -336,7 +334,7 @@ TEST(Params, RequireQuantity) {
                    13.0 * std::numbers::pi / 180.0);
   EXPECT_DOUBLE_EQ(v.require_quantity("factor", Dimension::dimensionless, ""), 1.03);
   EXPECT_EQ(error_of([&] { v.require_quantity("short", Dimension::length, "m", {1000.0}); }),
-            "p.yaml:4:8: x.short: value 500 is out of range; expected at least 1000 (in SI units)");
+            "p.yaml:4:8: x.short: value 0.5 km is out of range; expected at least 1 km (1000 m)");
   EXPECT_EQ(error_of([&] { v.require_quantity("battery", Dimension::energy, "kWh"); }),
             "p.yaml:1:1: x.battery: missing required key 'battery'; expected an energy");
   EXPECT_EQ(error_of([&] { v.require_quantity("distance", Dimension::length, "m"); }),
@@ -361,15 +359,52 @@ TEST(Params, Fraction) {
   EXPECT_DOUBLE_EQ(v.fraction("absent", 0.8), 0.8);
   EXPECT_DOUBLE_EQ(v.fraction("half", 1.0, {0.0, 2.0}), 1.5);
   EXPECT_EQ(error_of([&] { v.fraction("over", 1.0); }),
-            "p.yaml:4:7: x.over: value 1.2 is out of range; expected between 0 and 1 (in SI "
-            "units)");
+            "p.yaml:4:7: x.over: value 120 % is out of range; expected between 0 and 100 % (0 and "
+            "1)");
   // A plain number is the fraction itself, not percent.
   EXPECT_EQ(error_of([&] { v.fraction("twenty", 1.0); }),
-            "p.yaml:5:9: x.twenty: value 20 is out of range; expected between 0 and 1 (in SI "
-            "units)");
+            "p.yaml:5:9: x.twenty: value 20 is out of range; expected between 0 and 1");
   EXPECT_EQ(error_of([&] { v.fraction("miles", 1.0); }),
             "p.yaml:6:8: x.miles: expected a fraction such as 0.2 or '20 %', found '20 mi'; 'mi' "
             "is a unit of length, expected a fraction (%)");
+}
+
+// A range error gives the range in the unit the value was written in (a plain number: the unit
+// it is read in), and in SI when that unit is not SI.
+TEST(Params, RangeErrorsSpeakTheUnitTheValueWasWrittenIn) {
+  const ParamNode root = M({{"wait", S("1500 min", 1, 7)},
+                            {"plain_wait", S("1500", 2, 13)},
+                            {"wait_s", S("90000 s", 3, 9)},
+                            {"slow", S("500 ft/min", 4, 7)},
+                            {"tiny", S("0 h", 5, 7)},
+                            {"soc", S("-5 %", 6, 6)}});
+  const Params v(root, "plugins.dispatch.params");
+  EXPECT_EQ(error_of([&] {
+              v.quantity("wait", "5 min", {0.0, 86400.0});
+            }),
+            "p.yaml:1:7: plugins.dispatch.params.wait: value 1500 min is out of range; expected "
+            "between 0 and 1440 min (0 and 86400 s)");
+  EXPECT_EQ(error_of([&] {
+              v.quantity("plain_wait", "5 min", {0.0, 86400.0});
+            }),
+            "p.yaml:2:13: plugins.dispatch.params.plain_wait: value 1500 is out of range; "
+            "expected between 0 and 1440 min (0 and 86400 s)");
+  EXPECT_EQ(error_of([&] {
+              v.quantity("wait_s", "5 min", {0.0, 86400.0});
+            }),
+            "p.yaml:3:9: plugins.dispatch.params.wait_s: value 90000 s is out of range; expected "
+            "between 0 and 86400 s");
+  EXPECT_EQ(error_of([&] { v.require_quantity("slow", Dimension::speed, "ft/min", {5.08}); }),
+            "p.yaml:4:7: plugins.dispatch.params.slow: value 500 ft/min is out of range; expected "
+            "at least 1000 ft/min (5.08 m/s)");
+  EXPECT_EQ(error_of([&] { v.quantity("tiny", "1 h", {1e-3}); }),
+            "p.yaml:5:7: plugins.dispatch.params.tiny: value 0 h is out of range; expected at "
+            "least 2.77778e-07 h (0.001 s)");
+  EXPECT_EQ(error_of([&] {
+              v.fraction("soc", 0.5, {0.0, 0.9});
+            }),
+            "p.yaml:6:6: plugins.dispatch.params.soc: value -5 % is out of range; expected "
+            "between 0 and 90 % (0 and 0.9)");
 }
 
 // ---------------------------------------------------------------- lists and children

@@ -1,5 +1,19 @@
 # The `vertisim` command line and the run pipeline behind it.
-add_library(vertisim_app STATIC commands.cpp compare_command.cpp flight_commands.cpp plan_commands.cpp process_pool.cpp progress.cpp scenario_run.cpp study_command.cpp)
+# The templates of `vertisim new-plugin` are files under templates/, embedded into the binary at
+# build time: a build-tree, installed or moved vertisim scaffolds the same project, with no
+# template folder to find at run time.
+file(GLOB_RECURSE vertisim_plugin_templates CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/templates/*")
+add_custom_command(OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/templates.cpp"
+  COMMAND ${CMAKE_COMMAND} -DTEMPLATE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/templates
+    -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/templates.cpp
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_templates.cmake
+  DEPENDS ${vertisim_plugin_templates} ${CMAKE_CURRENT_SOURCE_DIR}/embed_templates.cmake
+  COMMENT "Embedding the new-plugin templates")
+
+add_library(vertisim_app STATIC commands.cpp compare_command.cpp flight_commands.cpp new_plugin_command.cpp plan_commands.cpp process_pool.cpp progress.cpp scenario_run.cpp study_command.cpp
+  "${CMAKE_CURRENT_BINARY_DIR}/templates.cpp")
+set_source_files_properties(new_plugin_command.cpp PROPERTIES
+  COMPILE_DEFINITIONS VERTISIM_VERSION="${PROJECT_VERSION}")
 target_include_directories(vertisim_app PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(vertisim_app PUBLIC vertisim_study vertisim_config vertisim_plugin vertisim_network vertisim_planning vertisim_flight vertisim_geo vertisim_kernel
   spdlog::spdlog)

@@ -127,3 +127,19 @@ struct StudyOptions {
 int study_command(const GlobalOptions& global, const StudyOptions& options);
 
 }  // namespace vertisim::app
+
+namespace vertisim::app {
+
+struct NewPluginOptions {
+  std::string kind;           // wind, aircraft, charger, demand, dispatch, output or planner
+  std::string name;           // "<kind>.<model>", e.g. dispatch.my_policy ("my_policy" too)
+  std::filesystem::path dir;  // the project folder; default ./<model>; must be new or empty
+};
+
+// Writes a plugin project of that kind into options.dir from the templates embedded in the
+// binary (core/app/templates/): the plugin class, its manifest, a GoogleTest unit test on the
+// SDK test kit, CMakeLists.txt with find_package(vertisim), a scenario snippet and a README.
+// Returns 2, with one error line, for an unknown kind, a bad name or a non-empty folder.
+int new_plugin_command(const NewPluginOptions& options);
+
+}  // namespace vertisim::app

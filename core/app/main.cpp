@@ -177,6 +177,22 @@ int main(int argc, char** argv) {
                   "Redraw the figures and the report of the study folder and stop");
   study->add_flag("--no-figures", study_options.no_figures, "Do not draw the figures");
 
+  CLI::App* new_plugin = cli.add_subcommand(
+      "new-plugin", "Create an out-of-tree plugin project: source, unit test, CMake, scenario");
+  NewPluginOptions new_plugin_options;
+  new_plugin
+      ->add_option("kind", new_plugin_options.kind,
+                   "wind, aircraft, charger, demand, dispatch, output or planner")
+      ->required();
+  new_plugin->add_option("name", new_plugin_options.name, "<kind>.<model>, e.g. dispatch.my_policy")
+      ->required();
+  new_plugin->add_option("dir", new_plugin_options.dir,
+                         "Project folder, new or empty (default: ./<model>)");
+  new_plugin->footer(
+      "The project builds against an installed VertiSim++ (cmake -DCMAKE_PREFIX_PATH=<prefix>) "
+      "and its unit test uses the SDK test kit, vertisim/sdk/testing.hpp. A folder that is not "
+      "empty is refused (exit 2).");
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -206,6 +222,7 @@ int main(int argc, char** argv) {
     if (*plan_inputs) return plan_inputs_command(global, scenario, plan_options);
     if (*plan) return plan_command(global, scenario, plan_options);
     if (*study) return study_command(global, study_options);
+    if (*new_plugin) return new_plugin_command(new_plugin_options);
     if (*compare) {
       for (const auto& text : variant_texts)
         compare_options.variants.push_back(parse_variant(text));

@@ -36,3 +36,13 @@ set_tests_properties(installed_prefix_moved PROPERTIES TIMEOUT 600)
 add_executable(process_pool_test process_pool_test.cpp)
 target_link_libraries(process_pool_test PRIVATE vertisim_app GTest::gtest_main)
 gtest_discover_tests(process_pool_test TEST_PREFIX "process_pool." DISCOVERY_TIMEOUT 60)
+
+# `vertisim new-plugin`: every kind scaffolded by the installed binary, built against the
+# installed SDK, unit-tested, loaded; the dispatch one runs a shipped scenario. Builds seven small
+# projects one after another (a few minutes).
+add_test(NAME new_plugin_scaffold
+  COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/new-plugin
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/new_plugin_test.cmake)
+set_tests_properties(new_plugin_scaffold PROPERTIES TIMEOUT 1800 ENVIRONMENT "VERTISIM_PLUGIN_PATH=")

@@ -34,22 +34,28 @@ constexpr std::string_view kScenario = "<prefix>/share/vertisim/scenarios/monter
 const std::array<KindFacts, 7>& kinds() {
   static const std::array<KindFacts, 7> facts{{
       {"wind", "wind_model.hpp", "steady uniform wind (scaffolded)",
-       "vertisim run SCENARIO --plugin-path build --set plugins.wind.plugin=@NAME@"},
+       "vertisim run SCENARIO --plugin-path build --set plugins.wind.plugin=@NAME@ \\\n  --set "
+       "'plugins.wind.params={}'"},
       {"aircraft", "aircraft_model.hpp", "constant power per flight phase (scaffolded)",
-       "vertisim run SCENARIO --plugin-path build --set plugins.aircraft.plugin=@NAME@"},
+       "vertisim run SCENARIO --plugin-path build --set plugins.aircraft.plugin=@NAME@ \\\n  --set "
+       "'plugins.aircraft.params={}'"},
       {"charger", "charger_model.hpp", "constant charging power (scaffolded)",
-       "vertisim run SCENARIO --plugin-path build --set plugins.charger.plugin=@NAME@"},
+       "vertisim run SCENARIO --plugin-path build --set plugins.charger.plugin=@NAME@ \\\n  --set "
+       "'plugins.charger.params={}'"},
       {"demand", "demand_model.hpp", "uniform random arrivals per direction (scaffolded)",
-       "vertisim run SCENARIO --plugin-path build --set plugins.demand.plugin=@NAME@"},
+       "vertisim run SCENARIO --plugin-path build --set plugins.demand.plugin=@NAME@ \\\n  --set "
+       "'plugins.demand.params={}'"},
       {"dispatch", "dispatch_policy.hpp", "fly waiting passengers, charge when short (scaffolded)",
-       "vertisim run SCENARIO --plugin-path build --set plugins.dispatch.plugin=@NAME@\n"
+       "vertisim run SCENARIO --plugin-path build --set plugins.dispatch.plugin=@NAME@ \\\n  --set "
+       "'plugins.dispatch.params={}'\n"
        "vertisim compare SCENARIO --plugin-path build \\\n"
        "  --variant 'on_demand: plugins.dispatch.plugin=dispatch.on_demand' \\\n"
        "  --variant '@MODEL@: plugins.dispatch.plugin=@NAME@'"},
       {"output", "output_sink.hpp", "row counts and metrics as text (scaffolded)",
        "vertisim run SCENARIO --plugin-path build --set 'outputs.sinks=[{plugin: @NAME@}]'"},
       {"planner", "fleet_planner.hpp", "fleet planner starting point (scaffolded)",
-       "vertisim plan SCENARIO --plugin-path build --set plugins.planner.plugin=@NAME@"},
+       "vertisim plan SCENARIO --plugin-path build --set plugins.planner.plugin=@NAME@ \\\n  --set "
+       "'plugins.planner.params={}'"},
   }};
   return facts;
 }

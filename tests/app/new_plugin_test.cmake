@@ -63,13 +63,17 @@ endif()
 # A shipped scenario with the scaffolded dispatch policy; the model plugins pass validation.
 set(scenario "${prefix}/share/vertisim/scenarios/monterey.yaml")
 run("${cli}" run "${scenario}" --plugin-path "${WORK_DIR}/projects/dispatch/build"
-    --set plugins.dispatch.plugin=dispatch.my_dispatch --no-outputs)
+    --set plugins.dispatch.plugin=dispatch.my_dispatch --set "plugins.dispatch.params={}"
+    --no-outputs)
 if(NOT last_output MATCHES "my_dispatch\\.rejected_commands")
   message(FATAL_ERROR "the run did not report the policy's metric:\n${last_output}")
 endif()
-run("${cli}" validate "${scenario}" ${plugin_paths} --set plugins.wind.plugin=wind.my_wind
-    --set plugins.aircraft.plugin=aircraft.my_aircraft
-    --set plugins.charger.plugin=charger.my_charger --set plugins.demand.plugin=demand.my_demand
+set(model_overrides "")
+foreach(kind wind aircraft charger demand)
+  list(APPEND model_overrides --set plugins.${kind}.plugin=${kind}.my_${kind}
+    --set "plugins.${kind}.params={}")
+endforeach()
+run("${cli}" validate "${scenario}" ${plugin_paths} ${model_overrides}
     --set "outputs.sinks=[{plugin: output.my_output}]")
 
 # Refusals: a non-empty folder is never overwritten; unknown kinds and bad names.

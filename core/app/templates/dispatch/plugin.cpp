@@ -8,6 +8,7 @@ namespace sdk = vertisim::sdk;
 
 void @CLASS@::configure(const sdk::PluginContext& context) {
   log_ = context.log;
+  max_wait_s_ = context.params.quantity("max_wait", "5 min", {0.0, 86400.0});
   charge_to_ = context.params.fraction("charge_to", 1.0);
   if (charge_to_ <= 0.0) context.params.fail("charge_to", "must be greater than zero");
 }
@@ -27,20 +28,24 @@ void @CLASS@::on_event(const sdk::NetworkEvent&, const sdk::NetworkView& view,
       const int waiting = to == here ? 0 : view.waiting_passengers(here, to);
       if (waiting > most) destination = to, most = waiting;
     }
-    if (destination >= 0) {
-      const int passengers = most < spec.seats ? most : spec.seats;
-      const sdk::FlightEstimate flight =
-          view.estimate_flight(here, destination, passengers, view.now_s());
-      if (aircraft.soc - flight.soc_used >= spec.reserve_soc) {
-        const sdk::CommandResult result = commands.fly({id, destination, passengers});
-        if (!result) {
-          ++rejected_;
-          log_.debug("aircraft " + std::to_string(id) + " not flown: " + result.reason);
-        }
-        continue;
-      }
+    if (destination < 0) continue;  // nobody waits here
+    const double since_s = view.longest_waiting_since_s(here, destination);
+    if (most < spec.seats && view.now_s() < since_s + max_wait_s_ - 1e-3) {
+      commands.wake_at(since_s + max_wait_s_);  // the trip leaves then, full or not
+      continue;
     }
-    if (destination >= 0 && aircraft.soc < charge_to_ && view.free_chargers(here) > 0) {
+    const int passengers = most < spec.seats ? most : spec.seats;
+    const sdk::FlightEstimate flight =
+        view.estimate_flight(here, destination, passengers, view.now_s());
+    if (aircraft.soc - flight.soc_used >= spec.reserve_soc) {
+      const sdk::CommandResult result = commands.fly({id, destination, passengers});
+      if (!result) {
+        ++rejected_;
+        log_.debug("aircraft " + std::to_string(id) + " not flown: " + result.reason);
+      }
+      continue;
+    }
+    if (aircraft.soc < charge_to_ && view.free_chargers(here) > 0) {
       const sdk::CommandResult result = commands.charge({id, charge_to_});
       if (!result) {
         ++rejected_;

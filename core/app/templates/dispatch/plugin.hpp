@@ -1,10 +1,12 @@
 #pragma once
-// @NAME@: a dispatch policy. On every network event, each idle aircraft flies the passengers
-// waiting at its vertiport (up to its seats, the destination with the most waiting first) when
-// its charge covers the flight plus the reserve; an idle aircraft that cannot fly them charges
-// to `charge_to` where a charger is free. No repositioning.
+// @NAME@: a dispatch policy. On every network event, each idle aircraft takes the passengers
+// waiting at its vertiport for the destination with the most of them, once they fill its seats
+// or the first of them has waited `max_wait` (until then it asks for a wakeup at that time),
+// when its charge covers the flight plus the reserve; an idle aircraft that lacks the energy
+// charges to `charge_to` where a charger is free. No repositioning.
 //
 // Parameters:
+//   max_wait:  5 min   plain numbers read in minutes
 //   charge_to: 100 %   target SoC of every charge (a fraction: 1.0 or "100 %")
 
 #include <cstdint>
@@ -24,6 +26,7 @@ class @CLASS@ final : public vertisim::sdk::DispatchPolicy {
 
  private:
   vertisim::sdk::Log log_;
+  double max_wait_s_ = 300.0;
   double charge_to_ = 1.0;
   std::int64_t rejected_ = 0;
 };

@@ -28,6 +28,24 @@ TEST(@CLASS@, FliesWaitingPassengers) {
   EXPECT_TRUE(net.charges.empty());
 }
 
+TEST(@CLASS@, WaitsForMorePassengersUntilMaxWait) {
+  kit::FakeNetwork net;  // now_s() is 600 s
+  net.add_aircraft(A, 0.9);
+  net.set_waiting(A, B, 1);
+  net.waiting_since_s = 500.0;  // the passenger has waited 100 s of the 5 min
+  @CLASS@ policy;
+  kit::configure(policy);
+  policy.on_event(kit::passenger_arrived(A, B), net, net);
+  EXPECT_TRUE(net.flights.empty());
+  ASSERT_EQ(net.wakeups.size(), 1u);
+  EXPECT_DOUBLE_EQ(net.wakeups[0], 800.0);
+
+  net.now_s_ = 800.0;  // the wakeup: the trip leaves with one passenger
+  policy.on_event(kit::wakeup(800.0), net, net);
+  ASSERT_EQ(net.flights.size(), 1u);
+  EXPECT_EQ(net.flights[0].max_passengers, 1);
+}
+
 TEST(@CLASS@, ChargesAnAircraftThatLacksTheEnergy) {
   kit::FakeNetwork net;
   net.add_aircraft(A, 0.45);  // 0.45 - 0.3 is below the 20 % reserve

@@ -22,6 +22,7 @@ using kernel::to_ticks;
 namespace {
 
 constexpr int kDispatchPriority = 10;  // policy wakeups run after same-time state changes
+static_assert(sdk::kTickS == 1.0 / kernel::kTicksPerSecond, "the SDK states the kernel's tick");
 constexpr double kSocTolerance = 1e-9;
 
 std::string fmt_double(double v) {
@@ -438,31 +439,40 @@ sdk::CommandResult DaySimulation::charge(const sdk::ChargeCommand& c) {
   return sdk::CommandResult{true, {}};
 }
 
-void DaySimulation::wake_at(double time_s) {
+sdk::WakeupResult DaySimulation::wake_at(double time_s) {
   if (!std::isfinite(time_s)) {
-    reject(-1, "wake_at: time " + fmt_double(time_s) + " is not finite");
-    return;
+    sdk::CommandResult r = reject(-1, "wake_at: time " + fmt_double(time_s) + " is not finite");
+    return sdk::WakeupResult{false, std::numeric_limits<double>::quiet_NaN(), std::move(r.reason)};
   }
-  const kernel::Tick t = std::max(sim_.now(), to_ticks(time_s));
-  if (t == sim_.now() && in_wakeup_) {
-    reject(-1, "wake_at: asked for the current time from inside a wakeup");
-    return;
+  // A wakeup never asks for its own tick again (that would keep the clock from advancing): from
+  // inside one, a time at or before now runs at the next tick. From any other event it runs in
+  // this tick, after this tick's state changes (kDispatchPriority).
+  const kernel::Tick earliest = in_wakeup_ ? sim_.now() + 1 : sim_.now();
+  const kernel::Tick end = to_ticks(inputs_.horizon_s + inputs_.operations.drain_s);
+  if (time_s > to_seconds(end) + 1.0) {
+    // After the end of the run: it never comes (and may not fit a Tick).
+    const double rounded = std::round(time_s * kernel::kTicksPerSecond) / kernel::kTicksPerSecond;
+    return sdk::WakeupResult{true, std::isfinite(rounded) ? rounded : time_s, {}};
   }
-  if (!pending_wakeups_.insert(t).second) return;  // one wakeup per distinct time
-  sim_.schedule_at(
-      t,
-      [this, t] {
-        pending_wakeups_.erase(t);
-        in_wakeup_ = true;
-        try {
-          notify({sdk::NetworkEventType::wakeup, now_s()});
-        } catch (...) {
+  const kernel::Tick t = time_s <= now_s() ? earliest : std::max(earliest, to_ticks(time_s));
+  if (t > end) return sdk::WakeupResult{true, to_seconds(t), {}};
+  if (pending_wakeups_.insert(t).second) {  // one wakeup per distinct tick
+    sim_.schedule_at(
+        t,
+        [this, t] {
+          pending_wakeups_.erase(t);
+          in_wakeup_ = true;
+          try {
+            notify({sdk::NetworkEventType::wakeup, now_s()});
+          } catch (...) {
+            in_wakeup_ = false;
+            throw;
+          }
           in_wakeup_ = false;
-          throw;
-        }
-        in_wakeup_ = false;
-      },
-      kDispatchPriority);
+        },
+        kDispatchPriority);
+  }
+  return sdk::WakeupResult{true, to_seconds(t), {}};
 }
 
 // ------------------------------------------------------------------ processes

@@ -20,8 +20,10 @@
 //           passengers waiting there for that destination, longest waiting first.
 //   charge: aircraft known and idle at a vertiport with chargers; SoC < target <= 1. Queues (FIFO)
 //           when every charger is busy; cannot be interrupted.
-//   wake_at: a finite time; a wakeup event follows at max(time, now) (one per distinct time;
-//           asking for the current time from inside a wakeup is refused, and counted).
+//   wake_at: a finite time (else refused and counted). Rounded to the nearest tick; a time at or
+//           before now runs in this tick after its state changes, or at the next tick when asked
+//           from inside a wakeup; one wakeup per distinct tick; returns the tick it runs at (a
+//           time after the end of the run is accepted and never comes).
 // A rejected command returns its reason, is logged (debug) and in the events table, and counted.
 //
 // NetworkView: estimate_flight() is gate to gate: taxi out + the flight leg (lift-off to
@@ -160,7 +162,7 @@ class DaySimulation final : private sdk::NetworkView, private sdk::CommandSink {
   // CommandSink
   sdk::CommandResult fly(const sdk::FlyCommand& command) override;
   sdk::CommandResult charge(const sdk::ChargeCommand& command) override;
-  void wake_at(double time_s) override;
+  sdk::WakeupResult wake_at(double time_s) override;
 
   sdk::CommandResult reject(int aircraft, std::string reason);
   void notify(const sdk::NetworkEvent& event);

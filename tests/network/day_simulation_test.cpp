@@ -8,6 +8,7 @@
 #include <cmath>
 #include <map>
 
+#include "kernel/time.hpp"
 #include "network_test_support.hpp"
 #include "plugin/catalog.hpp"
 
@@ -531,6 +532,206 @@ TEST(DaySimulation, SameInputsGiveIdenticalRecords) {
   const auto a = run_once();
   EXPECT_FALSE(a.at(kF).empty());
   EXPECT_EQ(a, run_once());
+}
+
+// ---------------------------------------------------------------- the dispatch contract
+// What dispatch_policy.hpp states about time, wake_at and the view, each checked on a run.
+
+// The SDK's tick is the kernel's; event times are whole ticks; passengers arrive on the tick
+// (longest_waiting_since_s), demand() keeps the requested times; wake_at rounds to the nearest
+// tick and says so.
+TEST(DispatchContract, TimesAreSecondsOnTheKernelsMillisecondTick) {
+  EXPECT_EQ(sdk::kTickS, kernel::to_seconds(1));
+  DayInputs in = two_vertiports(1, 0);
+  in.passengers = {{100.0004, 0, 1}};
+  std::vector<double> event_times;
+  std::vector<double> wakeups;
+  sdk::WakeupResult asked;
+  ScriptedPolicy policy(
+      [&](const sdk::NetworkEvent& e, const sdk::NetworkView& v, sdk::CommandSink& c) {
+        event_times.push_back(e.time_s);
+        EXPECT_EQ(e.time_s, v.now_s());
+        if (e.type == NetworkEventType::passenger_arrived) {
+          EXPECT_EQ(v.longest_waiting_since_s(0, 1), 100.0);
+          EXPECT_EQ(v.demand().at(0).arrival_time_s, 100.0004);
+          asked = c.wake_at(200.0006);
+        }
+        if (e.type == NetworkEventType::wakeup) wakeups.push_back(e.time_s);
+      });
+  FlatCharger charger(315e3);
+  DaySimulation day(in, policy, "p", charger, "c", half_hour);
+  ASSERT_TRUE(day.run().audit.passed);
+  ASSERT_EQ(event_times.size(), 3u);  // start, passenger, wakeup
+  EXPECT_EQ(event_times[1], 100.0);
+  EXPECT_TRUE(asked.accepted);
+  EXPECT_EQ(asked.time_s, kernel::to_seconds(200001));
+  EXPECT_EQ(wakeups, std::vector<double>{kernel::to_seconds(200001)});
+  for (double t : event_times) EXPECT_EQ(t, kernel::to_seconds(kernel::to_ticks(t)));
+}
+
+// Inside a wakeup, a time at or before now (or rounding to now) runs at the next tick, and the
+// result says when; nothing is refused. Requests for one tick share one wakeup.
+TEST(DispatchContract, AWakeupAtOrBeforeNowFromAWakeupRunsAtTheNextTick) {
+  DayInputs in = two_vertiports(1, 0);
+  std::vector<double> wakeups;
+  std::vector<sdk::WakeupResult> results;
+  ScriptedPolicy policy(
+      [&](const sdk::NetworkEvent& e, const sdk::NetworkView& v, sdk::CommandSink& c) {
+        if (e.type == NetworkEventType::start) results.push_back(c.wake_at(50.0));
+        if (e.type != NetworkEventType::wakeup) return;
+        wakeups.push_back(v.now_s());
+        if (v.now_s() == 50.0) {
+          const double deadline = v.now_s() + 1e-9;  // "now", recomputed in floating point
+          results.push_back(c.wake_at(deadline));
+          results.push_back(c.wake_at(v.now_s() - 3.0));
+          results.push_back(c.wake_at(v.now_s() + 0.0004));
+        }
+      });
+  FlatCharger charger(315e3);
+  DaySimulation day(in, policy, "p", charger, "c", half_hour);
+  const DayResult r = day.run();
+  ASSERT_EQ(results.size(), 4u);
+  EXPECT_EQ(results[0].time_s, 50.0);
+  for (std::size_t k = 1; k < 4; ++k) {
+    EXPECT_TRUE(results[k].accepted) << k;
+    EXPECT_EQ(results[k].time_s, kernel::to_seconds(50001)) << k;
+  }
+  EXPECT_EQ(wakeups, (std::vector<double>{50.0, kernel::to_seconds(50001)}));
+  EXPECT_EQ(metric(r, "dispatch.rejected_commands"), 0.0);
+}
+
+// From any other event, a time at or before now runs in this tick, after every state change of
+// the tick (both passengers arriving at 100 s are waiting when it runs).
+TEST(DispatchContract, AWakeupAtOrBeforeNowFromAnotherEventRunsAfterThisTicksChanges) {
+  DayInputs in = two_vertiports(1, 0);
+  in.passengers = {{100.0, 0, 1}, {100.0, 0, 1}};
+  std::vector<std::pair<double, int>> wakeups;  // time, passengers waiting
+  std::vector<sdk::WakeupResult> results;
+  ScriptedPolicy policy(
+      [&](const sdk::NetworkEvent& e, const sdk::NetworkView& v, sdk::CommandSink& c) {
+        if (e.type == NetworkEventType::passenger_arrived && v.waiting_passengers(0, 1) == 1)
+          results.push_back(c.wake_at(99.0));
+        if (e.type == NetworkEventType::wakeup)
+          wakeups.emplace_back(v.now_s(), v.waiting_passengers(0, 1));
+      });
+  FlatCharger charger(315e3);
+  DaySimulation day(in, policy, "p", charger, "c", half_hour);
+  const DayResult r = day.run();
+  ASSERT_EQ(results.size(), 1u);
+  EXPECT_TRUE(results[0].accepted);
+  EXPECT_EQ(results[0].time_s, 100.0);
+  EXPECT_EQ(wakeups, (std::vector<std::pair<double, int>>{{100.0, 2}}));
+  EXPECT_EQ(metric(r, "dispatch.rejected_commands"), 0.0);
+}
+
+// Only a non-finite time is refused (and counted); a time after the end of the run is accepted
+// and never comes.
+TEST(DispatchContract, WakeAtRefusesOnlyNonFiniteTimes) {
+  DayInputs in = two_vertiports(1, 0);
+  std::vector<sdk::WakeupResult> results;
+  int wakeups = 0;
+  ScriptedPolicy policy(
+      [&](const sdk::NetworkEvent& e, const sdk::NetworkView&, sdk::CommandSink& c) {
+        if (e.type == NetworkEventType::start) {
+          results.push_back(c.wake_at(NAN));
+          results.push_back(c.wake_at(INFINITY));
+          results.push_back(c.wake_at(1e300));
+          results.push_back(c.wake_at(4 * 3600.0 + 1.0));  // horizon 3 h + drain 1 h, then 1 s
+        }
+        if (e.type == NetworkEventType::wakeup) ++wakeups;
+      });
+  FlatCharger charger(315e3);
+  DaySimulation day(in, policy, "p", charger, "c", half_hour);
+  const DayResult r = day.run();
+  ASSERT_EQ(results.size(), 4u);
+  EXPECT_FALSE(results[0].accepted);
+  EXPECT_TRUE(std::isnan(results[0].time_s));
+  EXPECT_NE(results[0].reason.find("not finite"), std::string::npos) << results[0].reason;
+  EXPECT_FALSE(results[1].accepted);
+  EXPECT_TRUE(results[2].accepted);
+  EXPECT_EQ(results[2].time_s, 1e300);
+  EXPECT_TRUE(results[3].accepted);
+  EXPECT_EQ(results[3].time_s, 4 * 3600.0 + 1.0);
+  EXPECT_EQ(wakeups, 0);
+  EXPECT_EQ(metric(r, "dispatch.rejected_commands"), 2.0);
+}
+
+// An accepted command shows in the view at once, inside the same on_event call, with no time
+// passing: boarding or departing, destination set, passengers off the queue, a charger taken.
+TEST(DispatchContract, TheViewShowsAnAcceptedCommandAtOnce) {
+  DayInputs in = two_vertiports(3, 0);
+  in.fleet.initial_soc = 0.8;
+  in.passengers = {{10.0, 0, 1}, {10.0, 0, 1}};
+  bool checked = false;
+  ScriptedPolicy policy(
+      [&](const sdk::NetworkEvent& e, const sdk::NetworkView& v, sdk::CommandSink& c) {
+        if (e.type != NetworkEventType::passenger_arrived || v.waiting_passengers(0, 1) != 2)
+          return;
+        const double now = v.now_s();
+        ASSERT_TRUE(c.fly({0, 1, 4}).accepted);
+        EXPECT_EQ(v.aircraft(0).state, sdk::AircraftState::boarding);
+        EXPECT_EQ(v.aircraft(0).vertiport, 0);
+        EXPECT_EQ(v.aircraft(0).destination, 1);
+        EXPECT_EQ(v.aircraft(0).passengers, 2);
+        EXPECT_EQ(v.waiting_passengers(0, 1), 0);
+        EXPECT_TRUE(std::isnan(v.longest_waiting_since_s(0, 1)));
+        ASSERT_TRUE(c.fly({1, 1, 0}).accepted);  // nobody to board: taxis out at once
+        EXPECT_EQ(v.aircraft(1).state, sdk::AircraftState::departing);
+        EXPECT_EQ(v.aircraft(1).destination, 1);
+        EXPECT_EQ(v.free_chargers(0), 2);
+        ASSERT_TRUE(c.charge({2, 1.0}).accepted);
+        EXPECT_EQ(v.aircraft(2).state, sdk::AircraftState::charging);
+        EXPECT_EQ(v.free_chargers(0), 1);
+        EXPECT_FALSE(c.fly({2, 1, 0}).accepted);  // and later commands are checked against it
+        EXPECT_EQ(v.now_s(), now);
+        checked = true;
+      });
+  FlatCharger charger(315e3);
+  DaySimulation day(in, policy, "p", charger, "c", half_hour);
+  ASSERT_TRUE(day.run().audit.passed);
+  EXPECT_TRUE(checked);
+}
+
+// An aircraft waiting for a charger shows as charging at its vertiport, like the one charging;
+// both keep the SoC of the charge command until their charge_finished.
+TEST(DispatchContract, AnAircraftWaitingForAChargerIsShownCharging) {
+  DayInputs in = two_vertiports(2, 0);
+  in.network.vertiports[0].chargers = 1;
+  in.fleet.initial_soc = 0.5;
+  std::map<double, std::vector<sdk::AircraftStatus>> seen;  // time -> both aircraft
+  std::map<double, int> free;
+  std::vector<std::pair<double, int>> finished;
+  ScriptedPolicy policy(
+      [&](const sdk::NetworkEvent& e, const sdk::NetworkView& v, sdk::CommandSink& c) {
+        if (e.type == NetworkEventType::start) {
+          EXPECT_TRUE(c.charge({0, 1.0}).accepted);
+          EXPECT_TRUE(c.charge({1, 1.0}).accepted);  // queues: the only charger is taken
+          c.wake_at(0.0);
+          c.wake_at(250.0);
+        }
+        if (e.type == NetworkEventType::charge_finished)
+          finished.emplace_back(e.time_s, e.aircraft);
+        if (e.type == NetworkEventType::wakeup) {
+          seen[v.now_s()] = {v.aircraft(0), v.aircraft(1)};
+          free[v.now_s()] = v.free_chargers(0);
+        }
+      });
+  FlatCharger charger(kCapacity / 1000.0);  // 1000 s for a full charge, 500 s for half
+  Rows rows;
+  DaySimulation day(in, policy, "p", charger, "c", half_hour, &rows);
+  ASSERT_TRUE(day.run().audit.passed);
+  for (double t : {0.0, 250.0}) {
+    ASSERT_EQ(seen[t].size(), 2u) << t;
+    for (const auto& a : seen[t]) {
+      EXPECT_EQ(a.state, sdk::AircraftState::charging) << t << " aircraft " << a.id;
+      EXPECT_EQ(a.vertiport, 0);
+      EXPECT_EQ(a.soc, 0.5);
+    }
+    EXPECT_EQ(free[t], 0) << t;
+  }
+  EXPECT_EQ(finished, (std::vector<std::pair<double, int>>{{500.0, 0}, {1000.0, 1}}));
+  ASSERT_EQ(rows.table(kC).size(), 2u);
+  EXPECT_DOUBLE_EQ(num(rows.table(kC)[1], kC, "wait_s"), 500.0);  // it waited, shown charging
 }
 
 TEST(DaySimulation, RunsOnce) {

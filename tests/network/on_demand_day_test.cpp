@@ -166,7 +166,7 @@ TEST(Audit, ImpossibleCommandsAreRejectedAndTheStateStaysConsistent) {
   in.passengers = poisson_two_way(200, in.horizon_s, 3);
   int attempts = 0;
   ScriptedPolicy policy(
-      [&](const sdk::NetworkEvent&, const sdk::NetworkView& v, sdk::CommandSink& c) {
+      [&](const sdk::NetworkEvent& e, const sdk::NetworkView& v, sdk::CommandSink& c) {
         for (int a = -1; a <= v.aircraft_count(); ++a) {
           ++attempts;
           c.fly({a, 1 - std::max(0, v.aircraft(a).vertiport), 4});  // idle ones do fly
@@ -176,7 +176,8 @@ TEST(Audit, ImpossibleCommandsAreRejectedAndTheStateStaysConsistent) {
           c.charge({a, -1.0});
           c.fly({a, 0, -3});
         }
-        c.wake_at(-100.0);  // in the past: runs now
+        // In the past: runs now (from a wakeup it would run at the next tick, every tick).
+        if (e.type != NetworkEventType::wakeup) c.wake_at(-100.0);
       });
   FlatCharger charger(315e3);
   DaySimulation day(in, policy, "test.chaos", charger, "c", PhasedFlight{}.calculator());

@@ -13,8 +13,9 @@
 namespace vertisim::sdk {
 
 // 2: NetworkView::plan(), DispatchPolicy::needs_plan() and metrics(),
-// PlanningInputs::charge_steps(). 3: PlanningInputs::parking_pads.
-inline constexpr std::uint32_t kAbiVersion = 3;
+// PlanningInputs::charge_steps(). 3: PlanningInputs::parking_pads. 4: CommandSink::wake_at()
+// returns a WakeupResult.
+inline constexpr std::uint32_t kAbiVersion = 4;
 inline constexpr const char* kManifestSymbol = "vertisim_plugin_manifest";
 
 // The families of plugins a scenario composes.

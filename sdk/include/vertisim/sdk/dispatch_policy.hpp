@@ -5,8 +5,24 @@
 // read-only NetworkView and a CommandSink; commands are validated by the host (aircraft exists,
 // is idle at the right vertiport, has the energy for the flight plus reserve, ...). A rejected
 // command returns its reason, is logged and counted, and the run goes on.
+//
+// Time. Every time a policy sees or gives is in seconds (a double) since the start of the
+// simulated period (ScenarioInfo::start_unix_s is time 0). The host's clock advances in ticks of
+// kTickS = 1 ms: NetworkEvent::time_s equals NetworkView::now_s() and is always a whole number of
+// ticks, and no time passes during one on_event call. A passenger arrives at its requested time
+// rounded to the nearest tick, which is what longest_waiting_since_s() returns (demand() keeps
+// the times as the demand model generated them). Durations (estimate_flight, charge_time_s) are
+// the models' unrounded seconds; the host rounds each timed step it simulates to the nearest tick.
+// Other units: SoC as a fraction of capacity, energy in J, masses in kg (the SDK's SI).
+//
+// Commands take effect at once: when fly() or charge() returns accepted, the view already shows
+// it within the same on_event call — the aircraft boarding (passengers on board) or departing
+// (none), its passengers gone from waiting_passengers(), its destination set; for a charge, the
+// aircraft charging and, if a charger was free, one free charger less. A refused command changes
+// nothing.
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -19,8 +35,14 @@
 
 namespace vertisim::sdk {
 
+// The host's time resolution, in seconds: every event time is a whole number of these.
+inline constexpr double kTickS = 0.001;
+
 enum class AircraftState : std::uint8_t {
   idle,  // parked at a vertiport, available
+  // A charge was accepted: waiting for a charger (FIFO) or charging, at `vertiport`. The view
+  // does not tell the two apart (free_chargers() == 0 means others may queue); soc stays the SoC
+  // at the charge command until charge_finished, when it is the target.
   charging,
   boarding,
   departing,  // taxi out, waiting for and using the FATO
@@ -104,13 +126,31 @@ struct CommandResult {
   explicit operator bool() const { return accepted; }
 };
 
+// What wake_at() did: the time (s) the wakeup event will run at, a whole number of ticks, or
+// accepted = false with the reason (time_s NaN).
+struct WakeupResult {
+  bool accepted = false;
+  double time_s = std::numeric_limits<double>::quiet_NaN();
+  std::string reason;  // why it was rejected
+  explicit operator bool() const { return accepted; }
+};
+
 class CommandSink {
  public:
   virtual ~CommandSink() = default;
   virtual CommandResult fly(const FlyCommand& command) = 0;
   virtual CommandResult charge(const ChargeCommand& command) = 0;
   // Ask for a `wakeup` event at time_s (e.g. when the oldest passenger reaches the maximum wait).
-  virtual void wake_at(double time_s) = 0;
+  // The time is rounded to the nearest tick (so the wakeup may come up to kTickS / 2 before the
+  // time asked: compare times with that tolerance). A time at or before now is never lost:
+  //  - from a passenger_arrived, aircraft_idle, charge_finished or start event, the wakeup runs
+  //    now, in this tick, after every state change of this tick;
+  //  - from inside a wakeup, it runs at the next tick (now + kTickS), because a wakeup that asks
+  //    for its own tick again would keep the clock from advancing.
+  // Requests for the same tick share one wakeup event. The result is the time the wakeup runs at
+  // (a time after the end of the run is accepted and never comes); only a non-finite time is
+  // refused (and counted with the rejected commands).
+  virtual WakeupResult wake_at(double time_s) = 0;
 };
 
 enum class NetworkEventType : std::uint8_t {

@@ -79,7 +79,10 @@ class VERTISIM_SDK_EXPORT ParamError : public std::runtime_error {
   std::string hint_;
 };
 
-// Inclusive bounds, in the SI unit of the value checked.
+// Inclusive bounds, in the SI unit of the value checked. A value outside is a ParamError that
+// quotes the value as written and gives the range in the unit it was written in (a plain number:
+// the unit it is read in) and, when that unit is not SI, in SI too:
+//   "value 1500 min is out of range; expected between 0 and 1440 min (0 and 86400 s)".
 struct Range {
   double min = -std::numeric_limits<double>::infinity();
   double max = std::numeric_limits<double>::infinity();

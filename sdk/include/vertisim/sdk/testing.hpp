@@ -144,7 +144,7 @@ inline NetworkEvent wakeup(double time_s) {
 // policy's own checks with the fleet you set up) and the aircraft becomes flying, vertiport -1,
 // destination set, its passengers min(max_passengers, waiting) taken off `waiting`; a charge
 // command is accepted, the aircraft becomes charging and its vertiport has one free charger
-// less (never below 0).
+// less (never below 0). wake_at returns the time rounded to the tick, never before now_s_.
 class FakeNetwork : public NetworkView, public CommandSink {
  public:
   FakeNetwork() : FakeNetwork(two_vertiports()) {}
@@ -223,7 +223,15 @@ class FakeNetwork : public NetworkView, public CommandSink {
     a.state = AircraftState::charging;
     return {true, ""};
   }
-  void wake_at(double time_s) override { wakeups.push_back(time_s); }
+  // As the host: rounded to the nearest tick, no earlier than now (the fake does not know whether
+  // it is inside a wakeup); a non-finite time is refused.
+  WakeupResult wake_at(double time_s) override {
+    wakeups.push_back(time_s);
+    if (!std::isfinite(time_s))
+      return {false, std::numeric_limits<double>::quiet_NaN(), "wake_at: time is not finite"};
+    const double per_s = 1.0 / kTickS;
+    return {true, std::round(std::max(time_s, now_s_) * per_s) / per_s, ""};
+  }
 
   // What the view shows.
   NetworkInfo info;

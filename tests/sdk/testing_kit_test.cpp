@@ -86,6 +86,18 @@ TEST(TestingKit, RejectedCommandsChangeNothing) {
   EXPECT_EQ(net.waiting_passengers(0, 1), 1);
 }
 
+// wake_at answers as the host does outside a wakeup: the tick it runs at, never before now.
+TEST(TestingKit, WakeAtAnswersTheTickTheWakeupRunsAt) {
+  kit::FakeNetwork net;  // now 600 s
+  EXPECT_EQ(net.wake_at(900.0004).time_s, 900.0);
+  EXPECT_EQ(net.wake_at(900.0006).time_s, 900.001);
+  EXPECT_EQ(net.wake_at(12.0).time_s, 600.0);
+  const sdk::WakeupResult refused = net.wake_at(NAN);
+  EXPECT_FALSE(refused.accepted);
+  EXPECT_TRUE(std::isnan(refused.time_s));
+  EXPECT_EQ(net.wakeups.size(), 4u);  // every request is recorded
+}
+
 TEST(TestingKit, FlightEstimateCanDependOnTheRoute) {
   kit::FakeNetwork net(kit::network({"A", "B", "C"}));  // two chargers each
   net.estimate = [](int, int to, int, double) {

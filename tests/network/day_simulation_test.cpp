@@ -569,6 +569,28 @@ TEST(DispatchContract, TimesAreSecondsOnTheKernelsMillisecondTick) {
   for (double t : event_times) EXPECT_EQ(t, kernel::to_seconds(kernel::to_ticks(t)));
 }
 
+// Durations from the view are the models' unrounded seconds; the step the host simulates ends on
+// the nearest tick.
+TEST(DispatchContract, DurationsAreUnroundedAndStepsEndOnTheNearestTick) {
+  DayInputs in = two_vertiports(1, 0);
+  in.fleet.initial_soc = 0.5;
+  double estimate = 0.0;
+  std::vector<double> finished;
+  ScriptedPolicy policy(
+      [&](const sdk::NetworkEvent& e, const sdk::NetworkView& v, sdk::CommandSink& c) {
+        if (e.type == NetworkEventType::start) {
+          estimate = v.charge_time_s(0.5, 1.0);
+          EXPECT_TRUE(c.charge({0, 1.0}).accepted);
+        }
+        if (e.type == NetworkEventType::charge_finished) finished.push_back(e.time_s);
+      });
+  FlatCharger charger(0.5 * kCapacity / 500.0004);  // half a battery in 500.0004 s
+  DaySimulation day(in, policy, "p", charger, "c", half_hour);
+  ASSERT_TRUE(day.run().audit.passed);
+  EXPECT_NEAR(estimate, 500.0004, 1e-9);
+  EXPECT_EQ(finished, std::vector<double>{500.0});
+}
+
 // Inside a wakeup, a time at or before now (or rounding to now) runs at the next tick, and the
 // result says when; nothing is refused. Requests for one tick share one wakeup.
 TEST(DispatchContract, AWakeupAtOrBeforeNowFromAWakeupRunsAtTheNextTick) {

@@ -7,13 +7,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "fake_clock.hpp"
 #include "planner_instances.hpp"
 
 namespace vertisim::plugins::planner {
@@ -475,26 +475,29 @@ TEST(FleetMilp, DeficitCountWithoutRepositioningIsNotALowerBound) {
   expect_valid(in, plan);
 }
 
+// The time limit on an instance whose root LP takes tens of thousands of simplex iterations. The
+// limit is measured on a clock that advances 1 ms at every reading (the solver reads it at every
+// iteration), so it passes about 2 000 iterations in, whatever the machine's load: the LP is
+// stopped there and the solve returns with the reason.
 TEST(FleetMilp, TimeLimitOnAHardInstanceIsRespected) {
   test::PaperInstanceOptions o;
   o.levels = 16;
   const sdk::PlanningInputs in = test::paper_instance(o);
+  test::FakeClock clock;
+  clock.tick(1e-3);
   MilpOptions opt = options();
-  opt.time_limit_s = 1.5;
-  const auto t0 = std::chrono::steady_clock::now();
-  const sdk::Plan plan = solve_fleet_milp(in, opt);
-  const double elapsed =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  EXPECT_LT(elapsed, opt.time_limit_s + 2.0);
-  EXPECT_LE(plan.solve_s, elapsed + 1e-6);
-  EXPECT_TRUE(plan.status == sdk::PlanStatus::time_limit_no_solution ||
-              plan.status == sdk::PlanStatus::feasible)
-      << sdk::to_string(plan.status) << ": " << plan.message;
-  EXPECT_NE(plan.message.find("time limit"), std::string::npos) << plan.message;
-  if (plan.status == sdk::PlanStatus::feasible) {
-    EXPECT_LE(plan.best_bound, plan.objective);
-    expect_valid(in, plan);
-  }
+  opt.time_limit_s = 2.0;
+  opt.clock = clock.function();
+  const MilpReport r = solve_fleet_milp_report(in, opt);
+  const sdk::Plan& plan = r.plan;
+  EXPECT_EQ(plan.status, sdk::PlanStatus::time_limit_no_solution) << plan.message;
+  EXPECT_NE(plan.message.find("time limit (2 s) reached while solving the root LP"),
+            std::string::npos)
+      << plan.message;
+  EXPECT_GE(r.lp_stopped, 1);
+  EXPECT_GE(r.lp_deadline_stops, 1);
+  EXPECT_EQ(r.cbc_runs, 0);
+  EXPECT_LT(clock.now(), opt.time_limit_s + 0.1);  // the fake clock: readings, not seconds
 }
 
 TEST(FleetMilp, ChargeStepsRoundUpOnce) {

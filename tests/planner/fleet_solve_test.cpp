@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "fake_clock.hpp"
 #include "fleet_milp.hpp"
 #include "planner_instances.hpp"
 
@@ -180,7 +181,7 @@ TEST(FleetSolve, DiagnosisNamesChargersOrParking) {
     FleetSolve solve(in, opt);
     ASSERT_TRUE(solve.validate());
     EXPECT_FALSE(solve.root_lp());
-    const std::string& m = solve.report().plan.message;
+    const std::string m = solve.report().plan.message;
     EXPECT_EQ(solve.report().plan.status, sdk::PlanStatus::infeasible);
     EXPECT_TRUE(contains(m, "infeasible: the LP relaxation is infeasible")) << m;
     EXPECT_TRUE(contains(m, "without the charger limits it is feasible")) << m;
@@ -206,9 +207,118 @@ TEST(FleetSolve, DiagnosisNamesChargersOrParking) {
     FleetSolve solve(in, opt);
     ASSERT_TRUE(solve.validate());
     EXPECT_FALSE(solve.root_lp());
-    const std::string& m = solve.report().plan.message;
+    const std::string m = solve.report().plan.message;
     EXPECT_TRUE(contains(m, "without the parking limits it is feasible")) << m;
     EXPECT_FALSE(contains(m, "charger")) << m;
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The time limit (docs/optimizer.md, "Time limit"), on a clock the test moves: the deadline
+// passes at a chosen moment, not after some seconds of a machine that may be loaded.
+
+// A deadline that has passed before any solver stage: nothing is solved, and the message names
+// the stage it kept from starting. K = 32 would start with the coarse pass: it is skipped too.
+TEST(FleetSolve, PassedDeadlineStartsNoSolverStage) {
+  test::FakeClock clock;
+  clock.tick(1000.0);  // every reading after the first is past the deadline
+  MilpOptions opt = quiet();
+  opt.clock = clock.function();
+  test::PaperInstanceOptions o;
+  o.levels = 32;
+  const MilpReport r = solve_fleet_milp_report(test::paper_instance(o), opt);
+  EXPECT_EQ(r.plan.status, sdk::PlanStatus::time_limit_no_solution);
+  EXPECT_TRUE(contains(r.plan.message, "time limit (60 s) reached before building the model"))
+      << r.plan.message;
+  EXPECT_EQ(r.lp_solves, 0);
+  EXPECT_EQ(r.cbc_runs, 0);
+  EXPECT_EQ(r.coarse_s, 0.0);
+  EXPECT_EQ(r.plan.rows, 0);  // not even built
+}
+
+// The same stage by stage: once the deadline has passed, root_lp and search_at_fleet start no
+// LP and no branch and cut.
+TEST(FleetSolve, StagesAfterTheDeadlineDoNotStart) {
+  const sdk::PlanningInputs in = shuttle(2, 1, {1800.0, 1800.0});
+  test::FakeClock clock;
+  MilpOptions opt = quiet();
+  opt.clock = clock.function();
+  {
+    FleetSolve solve(in, opt);
+    ASSERT_TRUE(solve.validate() && solve.build());
+    const int lps = solve.report().lp_solves;  // the energy-free LP
+    clock.jump(61.0);
+    EXPECT_FALSE(solve.root_lp());
+    const MilpReport r = solve.finalise();
+    EXPECT_EQ(r.plan.status, sdk::PlanStatus::time_limit_no_solution);
+    EXPECT_TRUE(contains(r.plan.message, "reached before the root LP")) << r.plan.message;
+    EXPECT_EQ(r.lp_solves, lps);
+  }
+  {
+    FleetSolve solve(in, opt);
+    ASSERT_TRUE(solve.validate() && solve.root_lp());
+    solve.fleet_bounds();
+    const MilpReport before = solve.report();
+    clock.jump(61.0);
+    EXPECT_FALSE(solve.searching());
+    EXPECT_FALSE(solve.search_at_fleet(solve.fleet_lower_bound()));
+    const MilpReport r = solve.finalise();
+    EXPECT_EQ(r.lp_solves, before.lp_solves);
+    EXPECT_EQ(r.cbc_runs, 0);
+    EXPECT_EQ(r.plan.status, sdk::PlanStatus::time_limit_no_solution);
+    EXPECT_TRUE(contains(r.plan.message, "without an integer solution")) << r.plan.message;
+  }
+}
+
+// The deadline passes during the root LP (500 simplex iterations into it): CLP's deadline
+// handler stops it, and the solve ends there.
+TEST(FleetSolve, DeadlineDuringTheRootLpStopsIt) {
+  test::PaperInstanceOptions o;
+  o.levels = 4;
+  const sdk::PlanningInputs in = test::paper_instance(o);
+  test::FakeClock clock;
+  MilpOptions opt = quiet();
+  opt.time_limit_s = 5.0;
+  opt.clock = clock.function();
+  FleetSolve solve(in, opt);
+  ASSERT_TRUE(solve.validate() && solve.build());
+  const MilpReport built = solve.report();
+  EXPECT_EQ(built.lp_stopped, 0);
+  clock.tick(0.01);
+  EXPECT_FALSE(solve.root_lp());
+  const MilpReport r = solve.finalise();
+  EXPECT_EQ(r.plan.status, sdk::PlanStatus::time_limit_no_solution);
+  EXPECT_TRUE(contains(r.plan.message, "while solving the root LP")) << r.plan.message;
+  EXPECT_EQ(r.lp_solves, built.lp_solves + 1);
+  EXPECT_EQ(r.lp_stopped, 1);
+  EXPECT_GE(r.lp_deadline_stops, 1);
+}
+
+// A three-vertiport instance whose branch and cut runs thousands of nodes. The deadline passes
+// in the tree search, 30 000 clock readings after it starts: CBC's deadline handler stops the
+// search, and nothing is claimed proven from it.
+TEST(FleetSolve, DeadlineDuringBranchAndCutStopsTheSearch) {
+  const sdk::PlanningInputs in = test::random_instance(28, 3, 16, 5, true);
+  test::FakeClock clock;
+  MilpOptions opt = quiet(Formulation::plain);
+  opt.time_limit_s = 30.0;
+  opt.clock = clock.function();
+  FleetSolve solve(in, opt);
+  ASSERT_TRUE(solve.validate() && solve.root_lp()) << solve.report().plan.message;
+  clock.tick(1e-3);
+  EXPECT_TRUE(solve.branch_and_cut());
+  EXPECT_FALSE(solve.proven());
+  const MilpReport r = solve.finalise();
+  EXPECT_EQ(r.cbc_runs, 1);
+  EXPECT_EQ(r.cbc_stopped, 1);
+  EXPECT_GE(r.cbc_deadline_stops, 1);
+  EXPECT_TRUE(r.plan.status == sdk::PlanStatus::feasible ||
+              r.plan.status == sdk::PlanStatus::time_limit_no_solution)
+      << sdk::to_string(r.plan.status) << ": " << r.plan.message;
+  EXPECT_TRUE(contains(r.plan.message, "time limit")) << r.plan.message;
+  if (r.plan.status == sdk::PlanStatus::feasible) {
+    EXPECT_TRUE(r.verification.empty());
+    EXPECT_LT(r.plan.best_bound, r.plan.objective);
   }
 }
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <memory>
+#include <optional>
 #include <system_error>
 #include <type_traits>
 #include <utility>
@@ -13,6 +15,7 @@
 #include "ClpSolve.hpp"
 #include "CoinPackedMatrix.hpp"
 #include "deadline.hpp"
+#include "solver_deadline.hpp"
 #include "text.hpp"
 
 namespace vertisim::plugins::planner {
@@ -33,33 +36,76 @@ std::mutex& cbc_mutex() {
   return m;
 }
 
-void initial_lp(OsiClpSolverInterface& solver, double seconds) {
-  solver.getModelPtr()->setMaximumSeconds(std::max(0.01, seconds));
-  ClpSolve options;
-  options.setSolveType(ClpSolve::usePrimal);
-  options.setPresolveType(ClpSolve::presolveOn);
-  solver.setSolveOptions(options);
-  solver.initialSolve();
+namespace {
+
+// Runs `solve` on the LP within the deadline, or marks it stopped when the deadline has passed
+// already; counts it in the report.
+template <class Solve>
+void timed_lp(OsiClpSolverInterface& solver, const Deadline& deadline, MilpReport& rep,
+              Solve solve) {
+  const double seconds = deadline.remaining();
+  if (seconds <= 0.0) {
+    mark_lp_stopped_on_time(solver);
+    return;
+  }
+  ++rep.lp_solves;
+  limit_lp_seconds(solver, seconds);
+  solve();
+  if (lp_stopped_on_time(solver)) ++rep.lp_stopped;
 }
 
-void resolve_lp(OsiClpSolverInterface& solver, double seconds, bool dual) {
-  solver.getModelPtr()->setMaximumSeconds(std::max(0.01, seconds));
-  solver.setHintParam(OsiDoDualInResolve, dual, OsiHintDo);
-  solver.resolve();
+}  // namespace
+
+void initial_lp(OsiClpSolverInterface& solver, const Deadline& deadline, MilpReport& rep) {
+  timed_lp(solver, deadline, rep, [&] {
+    ClpSolve options;
+    options.setSolveType(ClpSolve::usePrimal);
+    options.setPresolveType(ClpSolve::presolveOn);
+    solver.setSolveOptions(options);
+    solver.initialSolve();
+  });
+}
+
+void resolve_lp(OsiClpSolverInterface& solver, const Deadline& deadline, MilpReport& rep,
+                bool dual) {
+  timed_lp(solver, deadline, rep, [&] {
+    solver.setHintParam(OsiDoDualInResolve, dual, OsiHintDo);
+    solver.resolve();
+  });
 }
 
 CbcOutcome run_cbc(OsiClpSolverInterface& solver, CbcLogHandler& handler, const MilpOptions& opt,
-                   double seconds, double increment, double cutoff) {
+                   const Deadline& deadline, MilpReport& rep, double increment, double cutoff) {
+  CbcOutcome r;
+  const double seconds = deadline.remaining();
+  if (seconds <= 0.0) {  // not started
+    r.time_limit = true;
+    return r;
+  }
+  ++rep.cbc_runs;
   // CBC starts with an initial solve of the LP handed over: from the basis already there
   // (the caller solved it), not from scratch after a presolve.
   solver.setHintParam(OsiDoPresolveInInitial, false, OsiHintDo);
-  // CBC's -sec governs its search; its LP solves before that (after preprocessing) stop at the
-  // solver's own limit, which the copy below inherits. A root LP stopped this way gives CBC no
-  // bound (stage_of drops what it reports then).
-  solver.getModelPtr()->setMaximumSeconds(std::max(0.01, seconds));
+  // The deadline reaches every part of the run: -sec (elapsed time) for CBC's own loops, the
+  // event handler below for its search, and for its LPs (after preprocessing, at the nodes) the
+  // wall-clock limit and the solver's deadline handler, which the copies CBC makes inherit.
+  // CBC's LPs get a grace period past the deadline: the search handler stops the search at its
+  // next node first, with a bound CBC can vouch for. Only an LP that runs on past the grace
+  // (the root LP after preprocessing, say) is cut, and then nothing CBC says is trusted.
+  const double grace = 0.02 * seconds + 0.2;
+  ClpDeadlineEvents* lp_events = deadline_events(solver);
+  const std::optional<Deadline> lp_deadline =
+      lp_events ? std::optional<Deadline>(lp_events->deadline()) : std::nullopt;
+  if (lp_events) lp_events->set_deadline(lp_deadline->later(grace));
+  limit_lp_seconds(solver, seconds + grace);
+  const long lp_stops0 = lp_deadline_stops(solver);
+  auto stops = std::make_shared<DeadlineStops>();
   CbcModel model(solver);
+  if (lp_events) lp_events->set_deadline(*lp_deadline);  // CBC's copies keep the grace
   model.passInMessageHandler(&handler);
   model.solver()->passInMessageHandler(&handler);
+  const CbcDeadlineEvents events(deadline, stops);
+  model.passInEventHandler(&events);  // CBC keeps a copy
   CbcSolverUsefulData data;
   data.useSignalHandler_ = false;
   CbcMain0(model, data);
@@ -91,16 +137,21 @@ CbcOutcome run_cbc(OsiClpSolverInterface& solver, CbcLogHandler& handler, const 
   for (const std::string& a : args) argv.push_back(a.c_str());
   CbcMain1(static_cast<int>(argv.size()), argv.data(), model, cbc_callback, data);
 
-  CbcOutcome r;
-  r.time_limit = model.isSecondsLimitReached();
-  r.proven_infeasible = model.isProvenInfeasible();
+  // An LP the deadline cut short inside CBC looks infeasible to it: its node is pruned and its
+  // bound is wrong, so neither CBC's proof nor its bound counts then.
+  const bool lps_cut = lp_deadline_stops(solver) > lp_stops0;
+  r.search_stops = stops->search.load();
+  r.time_limit = model.isSecondsLimitReached() || r.search_stops > 0 || lps_cut;
+  r.proven_infeasible = model.isProvenInfeasible() && !lps_cut;
   r.finished = model.status() == 0 && !r.time_limit;
   if (model.bestSolution() != nullptr && model.getObjValue() < 1e40) {
     r.has_solution = true;
     r.solution.assign(model.bestSolution(), model.bestSolution() + solver.getNumCols());
     r.objective = model.getObjValue();
   }
-  r.bound = model.getBestPossibleObjValue();
+  r.bound = lps_cut ? -kInf : model.getBestPossibleObjValue();
+  rep.cbc_deadline_stops += r.search_stops;
+  if (r.time_limit) ++rep.cbc_stopped;
   return r;
 }
 
@@ -181,13 +232,18 @@ Schedule arc_schedule(const ColumnModel& m, const std::vector<double>& x) {
   return s;
 }
 
-Stage run_arc_cbc(ArcModel& a, const MilpOptions& opt, CbcLogHandler& handler, double seconds,
-                  double increment, double cutoff, MilpReport& rep) {
+Stage run_arc_cbc(ArcModel& a, const MilpOptions& opt, CbcLogHandler& handler,
+                  const Deadline& deadline, double increment, double cutoff, MilpReport& rep) {
+  if (deadline.passed()) {  // not started
+    Stage st;
+    st.kind = Stage::no_solution_time;
+    return st;
+  }
   const Clock::time_point mip0 = Clock::now();
   // The LP handed over was just optimised: a bound far beyond its value is not believable.
   const double plausible =
       a.solver.isProvenOptimal() ? 1e3 * std::max(1e3, std::abs(a.solver.getObjValue())) : 1e9;
-  const CbcOutcome r = run_cbc(a.solver, handler, opt, seconds, increment, cutoff);
+  const CbcOutcome r = run_cbc(a.solver, handler, opt, deadline, rep, increment, cutoff);
   rep.mip_s += seconds_since(mip0);
   Stage st = stage_of(r, plausible);
   if (st.kind == Stage::solution) st.schedule = arc_schedule(a.bm.m, r.solution);

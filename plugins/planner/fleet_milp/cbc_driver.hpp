@@ -13,6 +13,7 @@
 
 #include "OsiClpSolverInterface.hpp"
 #include "cbc_log.hpp"
+#include "deadline.hpp"
 #include "fleet_milp.hpp"
 #include "fleet_model.hpp"
 #include "plan_check.hpp"
@@ -24,32 +25,40 @@ namespace vertisim::plugins::planner {
 // The process-wide lock around CBC/CLP.
 std::mutex& cbc_mutex();
 
-// Solves the loaded LP from scratch within `seconds` (primal simplex after presolve: on this
-// model it is much faster than CLP's default dual; see docs/performance.md).
-void initial_lp(OsiClpSolverInterface& solver, double seconds);
-
-// Re-solves from the current basis within `seconds`: primal simplex (after objective changes),
-// or dual (after bound changes) when `dual`.
-void resolve_lp(OsiClpSolverInterface& solver, double seconds, bool dual = false);
+// LP solves within `deadline` (wall clock; see solver_deadline.hpp). A solve the deadline has
+// passed before does not start and leaves the LP marked "stopped on time" (CLP status 3,
+// secondary 9), so that no earlier status is read; one that starts is counted in
+// rep.lp_solves, and in rep.lp_stopped when the limit or the deadline stopped it.
+//
+// Solves the loaded LP from scratch (primal simplex after presolve: on this model it is much
+// faster than CLP's default dual; see docs/performance.md).
+void initial_lp(OsiClpSolverInterface& solver, const Deadline& deadline, MilpReport& rep);
+// Re-solves from the current basis: primal simplex (after objective changes), or dual (after
+// bound changes) when `dual`.
+void resolve_lp(OsiClpSolverInterface& solver, const Deadline& deadline, MilpReport& rep,
+                bool dual = false);
 
 // What one CbcMain1 run found, in the objective of the solver handed to it.
 struct CbcOutcome {
   bool has_solution = false;
   bool proven_infeasible = false;
-  bool time_limit = false;
+  bool time_limit = false;       // stopped by the deadline (or never started: it had passed)
   bool finished = false;         // search completed (optimal, or stopped by the gap setting)
   std::vector<double> solution;  // per column, when has_solution
   double objective = std::numeric_limits<double>::infinity();
   double bound = -std::numeric_limits<double>::infinity();  // CBC's best possible objective
+  long search_stops = 0;  // stop decisions of the deadline's event handler
 };
 
 // Branch and cut (CbcMain1, default strategy) on the MILP loaded in `solver`, starting from its
-// current LP basis, for at most `seconds` of wall clock. `increment`: the least improvement of a
+// current LP basis, until `deadline` (wall clock: -sec, an event handler that stops the search,
+// and the LPs' limits; not started when it has passed). `increment`: the least improvement of a
 // new solution (exact when objective values of integer solutions are spaced by more than that;
 // 0: CBC's default); `cutoff`: only solutions below it count. Options used: relative_gap,
-// threads, seed, log_level. Messages go to `handler`.
+// threads, seed, log_level. Messages go to `handler`. Counted in rep.cbc_runs, rep.cbc_stopped
+// and rep.cbc_deadline_stops.
 CbcOutcome run_cbc(OsiClpSolverInterface& solver, CbcLogHandler& handler, const MilpOptions& opt,
-                   double seconds, double increment,
+                   const Deadline& deadline, MilpReport& rep, double increment,
                    double cutoff = std::numeric_limits<double>::infinity());
 
 // Outcome of one CBC run on the arc model, as the solve driver reads it.
@@ -88,8 +97,8 @@ void load_arc_model(const sdk::PlanningInputs& in, const MilpOptions& opt, CbcLo
 Schedule arc_schedule(const ColumnModel& m, const std::vector<double>& x);
 
 // run_cbc on a.solver, its outcome as a Stage with the schedule of its best solution; the time
-// is added to rep.mip_s.
-Stage run_arc_cbc(ArcModel& a, const MilpOptions& opt, CbcLogHandler& handler, double seconds,
-                  double increment, double cutoff, MilpReport& rep);
+// is added to rep.mip_s. A deadline that has passed gives no_solution_time without a run.
+Stage run_arc_cbc(ArcModel& a, const MilpOptions& opt, CbcLogHandler& handler,
+                  const Deadline& deadline, double increment, double cutoff, MilpReport& rep);
 
 }  // namespace vertisim::plugins::planner

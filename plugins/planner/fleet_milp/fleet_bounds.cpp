@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <mutex>
 #include <type_traits>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "cbc_driver.hpp"
 #include "fleet_model.hpp"
 #include "plan_check.hpp"
+#include "solver_deadline.hpp"
 
 namespace vertisim::plugins::planner {
 namespace {
@@ -22,7 +24,7 @@ static_assert(std::is_same_v<ColumnStart, CoinBigIndex>);
 
 }  // namespace
 
-double energy_free_lp(const sdk::PlanningInputs& in) {
+double energy_free_lp(const sdk::PlanningInputs& in, const Deadline& deadline, MilpReport* rep) {
   const int S = in.steps, V = in.vertiports;
   ColumnModel m;
   for (int r = 0; r < V * S; ++r) m.add_row(0.0, 0.0);
@@ -51,7 +53,21 @@ double energy_free_lp(const sdk::PlanningInputs& in) {
   lp.setLogLevel(0);
   lp.loadProblem(matrix, m.collb.data(), m.colub.data(), m.obj.data(), m.rowlb.data(),
                  m.rowub.data());
+  const double seconds = deadline.remaining();
+  if (seconds <= 0.0) return -1.0;  // not started
+  auto stops = std::make_shared<DeadlineStops>();
+  const ClpDeadlineEvents events(deadline, stops);
+  lp.passInEventHandler(&events);
+  if (std::isfinite(seconds)) {
+    lp.setMaximumWallSeconds(seconds);
+    lp.setMaximumSeconds(seconds);
+  }
   lp.primal();
+  if (rep) {
+    ++rep->lp_solves;
+    if (lp.status() == 5 || (lp.status() == 3 && lp.secondaryStatus() == 9)) ++rep->lp_stopped;
+    rep->lp_deadline_stops += stops->lp.load();
+  }
   if (!lp.isProvenOptimal()) return -1.0;
   return lp.objectiveValue();
 }
@@ -59,7 +75,7 @@ double energy_free_lp(const sdk::PlanningInputs& in) {
 int energy_free_fleet_bound(const sdk::PlanningInputs& in) {
   if (!check_inputs(in).empty()) return 0;
   std::lock_guard<std::mutex> lock(cbc_mutex());
-  const double v = energy_free_lp(in);
+  const double v = energy_free_lp(in, Deadline::never());
   if (v < 0.0) return 0;
   return static_cast<int>(std::ceil(v - 1e-6));
 }

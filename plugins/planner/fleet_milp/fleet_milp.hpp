@@ -33,6 +33,7 @@
 // serialised by a process-wide mutex. Run many solves in separate processes for parallelism.
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -68,6 +69,9 @@ struct MilpOptions {
   // time limit) and lift its schedule to K levels as the first incumbent; when it meets the
   // K-level bounds the dive is not needed.
   bool coarse_first = true;
+  // The clock time_limit_s is measured on: seconds on a monotonic clock (any origin). Empty:
+  // the steady wall clock. Tests set it to make the deadline pass at a chosen moment.
+  std::function<double()> clock;
 
   // Comparison switches that reproduce the paper's statement without its fixes. Plans solved
   // with either switch off are NOT valid (verify_plan reports why); tests use them to show what
@@ -95,6 +99,13 @@ struct MilpReport {
   double coarse_s = 0.0;                    // the coarse pass on K/2 levels, lift included
   int coarse_fleet = -1;                    // fleet of the lifted coarse schedule; -1: none
   std::vector<std::string> verification;    // verify_plan() of the returned plan (empty = valid)
+  // The time limit at work (docs/optimizer.md, "Time limit"); the coarse pass included.
+  int lp_solves = 0;            // own LP solves started (not those inside CBC)
+  int lp_stopped = 0;           // of those, stopped by the time limit or the deadline
+  int cbc_runs = 0;             // CbcMain1 runs started
+  int cbc_stopped = 0;          // of those, stopped by the deadline (-sec, event handler, LPs cut)
+  long lp_deadline_stops = 0;   // stop decisions of CLP's deadline handler (inside CBC too)
+  long cbc_deadline_stops = 0;  // stop decisions of CBC's deadline handler
 };
 
 // Solves the MILP. Never throws for bad inputs: they come back as PlanStatus::error /

@@ -9,6 +9,7 @@
 #include "coarse_pass.hpp"
 #include "fleet_bounds.hpp"
 #include "fractional_dive.hpp"
+#include "solver_deadline.hpp"
 #include "text.hpp"
 
 namespace vertisim::plugins::planner {
@@ -24,8 +25,7 @@ FleetSolve::FleetSolve(const sdk::PlanningInputs& inputs, const MilpOptions& opt
       opt_(options),
       log_(log),
       t0_(Clock::now()),
-      deadline_(t0_ + std::chrono::duration_cast<Clock::duration>(
-                          std::chrono::duration<double>(std::max(0.0, options.time_limit_s)))),
+      deadline_(std::max(0.0, options.time_limit_s), options.clock),
       alpha_(options.flight_weight),
       strong_(options.formulation == Formulation::strengthened),
       // Fleet and flights are integers and α · flights < 1.
@@ -35,7 +35,19 @@ FleetSolve::FleetSolve(const sdk::PlanningInputs& inputs, const MilpOptions& opt
 }
 
 double FleetSolve::remaining() const {
-  return std::chrono::duration<double>(deadline_ - Clock::now()).count();
+  return deadline_.remaining();
+}
+
+MilpReport FleetSolve::report() const {
+  MilpReport r = rep_;
+  if (arc_stops_) r.lp_deadline_stops += arc_stops_->lp.load();
+  return r;
+}
+
+bool FleetSolve::out_of_time(const std::string& before) {
+  if (!deadline_.passed()) return false;
+  fail(sdk::PlanStatus::time_limit_no_solution, time_message("before " + before));
+  return true;
 }
 
 bool FleetSolve::stop() {
@@ -102,7 +114,11 @@ void FleetSolve::coarse_pass() {
   if (!(strong_ && opt_.coarse_first && opt_.count_boundary_aircraft && opt_.forbid_below_reserve &&
         in_.soc_levels >= 24 && in_.soc_levels % 2 == 0))
     return;
-  // A solve of its own (before this solve takes the solver lock).
+  if (deadline_.passed()) {
+    log_.info("planner: no time left for the coarse pass");
+    return;
+  }
+  // A solve of its own (before this solve takes the solver lock), on the same clock.
   const Clock::time_point c0 = Clock::now();
   const sdk::PlanningInputs coarse = coarse_inputs(in_);
   MilpOptions copt = opt_;
@@ -110,6 +126,12 @@ void FleetSolve::coarse_pass() {
   copt.model_file.clear();
   log_.info("planner: coarse pass on " + std::to_string(coarse.soc_levels) + " levels first");
   const MilpReport cr = solve_fleet_milp_report(coarse, copt, log_);
+  rep_.lp_solves += cr.lp_solves;
+  rep_.lp_stopped += cr.lp_stopped;
+  rep_.cbc_runs += cr.cbc_runs;
+  rep_.cbc_stopped += cr.cbc_stopped;
+  rep_.lp_deadline_stops += cr.lp_deadline_stops;
+  rep_.cbc_deadline_stops += cr.cbc_deadline_stops;
   if (cr.plan.status == sdk::PlanStatus::optimal || cr.plan.status == sdk::PlanStatus::feasible)
     if (std::optional<LiftedSchedule> l = lift_schedule(in_, coarse, cr.plan))
       lifted_ = Schedule{std::move(l->flights), std::move(l->charges)};
@@ -122,14 +144,16 @@ void FleetSolve::coarse_pass() {
 }
 
 bool FleetSolve::build() {
+  if (out_of_time("building the model")) return false;
   lock_ = std::unique_lock<std::mutex>(cbc_mutex());
   if (strong_ && opt_.count_boundary_aircraft) {
-    const double ef = energy_free_lp(in_);
+    const double ef = energy_free_lp(in_, deadline_, &rep_);
     rep_.energy_free_bound = ef < 0.0 ? 0 : static_cast<int>(std::ceil(ef - 1e-6));
   }
   arc_ = std::make_unique<ArcModel>();
   load_arc_model(in_, opt_, handler_, *arc_, rep_, log_);
   OsiClpSolverInterface& solver = arc_->solver;
+  arc_stops_ = watch_deadline(solver, deadline_);
   const ColumnModel& m = arc_->bm.m;
   if (!opt_.model_file.empty()) {
     if (!write_model(solver, m.integers, opt_.model_file)) {
@@ -154,9 +178,10 @@ bool FleetSolve::build() {
 
 bool FleetSolve::root_lp() {
   if (!arc_ && !build()) return false;
+  if (out_of_time("the root LP")) return false;
   OsiClpSolverInterface& solver = arc_->solver;
   lp0_ = Clock::now();
-  initial_lp(solver, remaining());
+  initial_lp(solver, deadline_, rep_);
   if (solver.isProvenPrimalInfeasible()) {
     const std::string why = "the LP relaxation is infeasible" + diagnose_infeasibility();
     rep_.lp_s += seconds_since(lp0_);
@@ -182,7 +207,7 @@ std::string FleetSolve::diagnose_infeasibility() {
   // Which limits are the cause: lift the parking limits, then the charger limits as well.
   if (!bm.pad_rows.empty()) {
     for (int r : bm.pad_rows) solver.setRowUpper(r, kInf);
-    resolve_lp(solver, remaining());
+    resolve_lp(solver, deadline_, rep_);
     if (solver.isProvenOptimal())
       why +=
           "; without the parking limits it is feasible: the vertiports have too few parking "
@@ -190,12 +215,14 @@ std::string FleetSolve::diagnose_infeasibility() {
   }
   if (!bm.cap_rows.empty() && !solver.isProvenOptimal()) {
     for (int r : bm.cap_rows) solver.setRowUpper(r, kInf);
-    resolve_lp(solver, remaining());
+    resolve_lp(solver, deadline_, rep_);
     if (solver.isProvenOptimal())
       why += std::string("; without the charger limits") +
              (bm.pad_rows.empty() ? "" : " (and the parking limits)") +
              " it is feasible: the chargers cannot supply the energy the demand needs";
   }
+  if (why.empty() && deadline_.passed())
+    why = "; the time limit was reached before its cause was found";
   return why;
 }
 
@@ -208,7 +235,7 @@ void FleetSolve::fleet_bounds() {
   // Fleet-only LP: ceil(min F) bounds every integer solution's fleet. The tolerances below
   // absorb CLP's (primal-feasible, dual-within-1e-7) optimality: they can only weaken a bound.
   for (int c = 0; c < m.columns(); ++c) solver.setObjCoeff(c, c == F ? 1.0 : 0.0);
-  resolve_lp(solver, remaining());
+  resolve_lp(solver, deadline_, rep_);
   fleet_rc_.clear();
   if (solver.isProvenOptimal()) {
     rep_.fleet_lp_bound = solver.getObjValue();
@@ -229,7 +256,7 @@ void FleetSolve::fleet_bounds() {
   solver.setWarmStart(basis1.get());
   // Flights LP at the fleet bound: with fleet = fleet_lo, at least ceil(N_LP) flights.
   solver.setColBounds(F, fleet_lo_, fleet_lo_);
-  resolve_lp(solver, remaining());
+  resolve_lp(solver, deadline_, rep_);
   flights_lo_ = 0;
   if (solver.isProvenOptimal()) {
     const double n = solver.getObjValue();
@@ -286,7 +313,7 @@ std::int64_t FleetSolve::fix_fleet(int f) {
     }
   rep_.columns_fixed = fixed;
   const Clock::time_point r0 = Clock::now();
-  resolve_lp(solver, remaining());
+  resolve_lp(solver, deadline_, rep_);
   rep_.lp_s += seconds_since(r0);
   return fixed;
 }
@@ -323,13 +350,11 @@ bool FleetSolve::dive(int f, long long flights_here) {
   const double budget = std::min(remaining(), 0.3 * remaining() + 1.0);
   int rounds = 0;
   const NeighbourhoodSearch search = [&](double seconds) {
-    CbcOutcome r = run_cbc(solver, handler_, opt_, seconds, 1.0 - 1e-3);
+    CbcOutcome r = run_cbc(solver, handler_, opt_, deadline_.within(seconds), rep_, 1.0 - 1e-3);
     return r.has_solution ? std::move(r.solution) : std::vector<double>{};
   };
-  std::vector<double> x = fractional_dive(
-      solver, m.integers,
-      d0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(budget)),
-      rounds, search, log_);
+  std::vector<double> x =
+      fractional_dive(solver, m.integers, deadline_.within(budget), rounds, search, rep_, log_);
   rep_.dive_s += seconds_since(d0);
   rep_.dive_rounds += rounds;
   for (int c : dive_fixed) solver.setColUpper(c, kInf);
@@ -354,6 +379,7 @@ void FleetSolve::fleet_infeasible(int fleet) {
 }
 
 bool FleetSolve::search_at_fleet(int fleet) {
+  if (deadline_.passed()) return false;  // the incumbent, if any, stays
   OsiClpSolverInterface& solver = arc_->solver;
   const sdk::Plan& plan = rep_.plan;
   const std::int64_t fixed = fix_fleet(fleet);
@@ -381,7 +407,7 @@ bool FleetSolve::search_at_fleet(int fleet) {
       how_ = at_the_lp_bounds(fleet);
       return false;
     }
-    resolve_lp(solver, remaining());
+    resolve_lp(solver, deadline_, rep_);
   }
   if (!have_) fallback_dives(fleet);
   return branch_and_cut_at(fleet, flights_here);
@@ -403,7 +429,7 @@ bool FleetSolve::branch_and_cut_at(int fleet, long long flights_here) {
   const sdk::Plan& plan = rep_.plan;
   const bool improve = have_ && plan.fleet_size == fleet;
   const double cutoff = improve ? static_cast<double>(flight_count(plan)) - 0.5 : kInf;
-  Stage s = run_arc_cbc(*arc_, opt_, handler_, remaining(), 1.0 - 1e-3, cutoff, rep_);
+  Stage s = run_arc_cbc(*arc_, opt_, handler_, deadline_, 1.0 - 1e-3, cutoff, rep_);
   if (improve && s.kind == Stage::infeasible) {
     proven_ = true;  // nothing with fewer flights exists at this fleet
     how_ = "branch and cut proved that no schedule with fewer flights exists";
@@ -448,8 +474,7 @@ bool FleetSolve::branch_and_cut() {
   const double per_aircraft = 1.0 / objective_scale_;
   const bool integral =
       objective_scale_ != 1.0 && std::abs(per_aircraft - std::round(per_aircraft)) < 1e-6;
-  Stage s =
-      run_arc_cbc(*arc_, opt_, handler_, remaining(), integral ? 1.0 - 1e-3 : 0.0, kInf, rep_);
+  Stage s = run_arc_cbc(*arc_, opt_, handler_, deadline_, integral ? 1.0 - 1e-3 : 0.0, kInf, rep_);
   if (s.bound > -1e30) s.bound *= objective_scale_;
   if (s.kind == Stage::solution) {
     take(std::move(s.schedule));
@@ -471,10 +496,10 @@ bool FleetSolve::branch_and_cut() {
 }
 
 MilpReport FleetSolve::finalise() {
-  if (finished_) return rep_;
+  if (finished_) return report();
   if (!have_) {
     fail(sdk::PlanStatus::time_limit_no_solution, time_message("without an integer solution"));
-    return rep_;
+    return report();
   }
   sdk::Plan& plan = rep_.plan;
   const long long flights = flight_count(plan);
@@ -514,7 +539,7 @@ MilpReport FleetSolve::finalise() {
               "; total " + fmt("%.3f s", plan.solve_s) + " (build " + fmt("%.3f", rep_.build_s) +
               ", LP " + fmt("%.3f", rep_.lp_s) + ", branch and cut " + fmt("%.3f", rep_.mip_s) +
               ")");
-  return rep_;
+  return report();
 }
 
 }  // namespace vertisim::plugins::planner

@@ -31,6 +31,7 @@
 #include "deadline.hpp"
 #include "fleet_milp.hpp"
 #include "plan_check.hpp"
+#include "solver_deadline.hpp"
 #include "vertisim/sdk/fleet_planner.hpp"
 #include "vertisim/sdk/log.hpp"
 
@@ -38,8 +39,8 @@ namespace vertisim::plugins::planner {
 
 class FleetSolve {
  public:
-  // The deadline is options.time_limit_s from now. `inputs` and `options` must outlive the
-  // FleetSolve.
+  // The deadline is options.time_limit_s from now on options.clock (the steady clock when
+  // empty). `inputs` and `options` must outlive the FleetSolve.
   FleetSolve(const sdk::PlanningInputs& inputs, const MilpOptions& options,
              const sdk::Log& log = {});
   FleetSolve(const FleetSolve&) = delete;
@@ -94,11 +95,13 @@ class FleetSolve {
   long long flights_lower_bound() const { return flights_lo_; }
   double remaining() const;  // seconds to the deadline (< 0: passed)
   bool searching() const { return !proven_ && remaining() > 0.0; }
-  const MilpReport& report() const { return rep_; }
+  MilpReport report() const;  // as it stands, the deadline stops counted so far included
 
  private:
   bool stop();  // the plan's status is final: records the solve time, returns false
   bool fail(sdk::PlanStatus status, std::string message);
+  // The deadline has passed: fails with "time limit ... reached before <before>".
+  bool out_of_time(const std::string& before);
   std::string time_message(const std::string& when) const;
   // Keeps the schedule when it has a lower objective than the incumbent (or there is none).
   void take(Schedule s);
@@ -121,8 +124,8 @@ class FleetSolve {
   const sdk::PlanningInputs& in_;
   const MilpOptions& opt_;
   sdk::Log log_;
-  Clock::time_point t0_;
-  Clock::time_point deadline_;
+  Clock::time_point t0_;  // for the solve time (always the steady clock)
+  Deadline deadline_;
   double alpha_;
   bool strong_;
   double spacing_;  // objective values of different integer solutions differ by at least this
@@ -131,9 +134,10 @@ class FleetSolve {
   std::optional<Schedule> lifted_;  // the coarse pass's schedule on K levels
   std::unique_lock<std::mutex> lock_;
   CbcLogHandler handler_;
-  std::unique_ptr<ArcModel> arc_;  // after build()
-  double objective_scale_ = 1.0;   // the plain form's objective is scaled by 1/α
-  Clock::time_point lp0_{};        // start of the root LP
+  std::unique_ptr<ArcModel> arc_;             // after build()
+  std::shared_ptr<DeadlineStops> arc_stops_;  // the stops of arc_'s deadline handler
+  double objective_scale_ = 1.0;              // the plain form's objective is scaled by 1/α
+  Clock::time_point lp0_{};                   // start of the root LP
 
   // The incumbent schedule (rep_.plan) and what is proven about it.
   bool finished_ = false;

@@ -23,11 +23,12 @@ struct Change {
 // One dive: the state that lives from round to round.
 class Dive {
  public:
-  Dive(OsiClpSolverInterface& solver, const std::vector<int>& integers, Clock::time_point deadline,
-       const NeighbourhoodSearch& search, const sdk::Log& log)
+  Dive(OsiClpSolverInterface& solver, const std::vector<int>& integers, const Deadline& deadline,
+       const NeighbourhoodSearch& search, MilpReport& rep, const sdk::Log& log)
       : solver_(solver),
         integers_(integers),
         deadline_(deadline),
+        rep_(rep),
         search_(search),
         log_(log),
         clp_(solver.getModelPtr()),
@@ -38,7 +39,7 @@ class Dive {
     std::vector<double> result;
     rounds = 0;
     bool optimal = solver_.isProvenOptimal();
-    while (Clock::now() < deadline_ && optimal) {
+    while (!deadline_.passed() && optimal) {
       ++rounds;
       const double* x = solver_.getColSolution();
       std::vector<std::pair<double, int>> frac = fractional(x);
@@ -63,8 +64,6 @@ class Dive {
   }
 
  private:
-  double seconds() const { return std::chrono::duration<double>(deadline_ - Clock::now()).count(); }
-
   // (distance to the nearest integer, column) of every fractional integer column.
   std::vector<std::pair<double, int>> fractional(const double* x) const {
     std::vector<std::pair<double, int>> frac;
@@ -85,7 +84,7 @@ class Dive {
       solver_.setColBounds(c, std::max(lo, changes.back().lb), std::min(hi, changes.back().ub));
     }
     const Clock::time_point s0 = Clock::now();
-    std::vector<double> found = search_(std::min(seconds(), kEndGameSeconds));
+    std::vector<double> found = search_(std::min(deadline_.remaining(), kEndGameSeconds));
     for (const Change& ch : changes) solver_.setColBounds(ch.col, ch.lb, ch.ub);
     if (log_.enabled(sdk::LogLevel::debug))
       log_.debug("planner: dive: neighbourhood of " + std::to_string(fractional) +
@@ -102,7 +101,7 @@ class Dive {
     bool moved = false;
     for (int flip = 0; flip < 2 && !moved; ++flip) {
       std::size_t size = std::min(batch_, frac.size());
-      while (size >= 1 && Clock::now() < deadline_) {
+      while (size >= 1 && !deadline_.passed()) {
         std::vector<Change> changes;
         for (std::size_t q = 0; q < size; ++q) {
           const int c = frac[q].second;
@@ -116,7 +115,7 @@ class Dive {
         }
         const Clock::time_point r0 = Clock::now();
         clp_->setMaximumIterations(3 * good_iterations_);
-        resolve_lp(solver_, seconds());
+        resolve_lp(solver_, deadline_, rep_);
         clp_->setMaximumIterations(max_iterations0_);
         if (log_.enabled(sdk::LogLevel::debug))
           log_.debug("planner: dive: " + std::to_string(frac.size()) + " fractional, rounded " +
@@ -146,7 +145,8 @@ class Dive {
 
   OsiClpSolverInterface& solver_;
   const std::vector<int>& integers_;
-  const Clock::time_point deadline_;
+  const Deadline deadline_;
+  MilpReport& rep_;
   const NeighbourhoodSearch& search_;
   const sdk::Log& log_;
   ClpSimplex* clp_;
@@ -162,12 +162,13 @@ class Dive {
 }  // namespace
 
 std::vector<double> fractional_dive(OsiClpSolverInterface& solver, const std::vector<int>& integers,
-                                    Clock::time_point deadline, int& rounds,
-                                    const NeighbourhoodSearch& search, const sdk::Log& log) {
+                                    const Deadline& deadline, int& rounds,
+                                    const NeighbourhoodSearch& search, MilpReport& rep,
+                                    const sdk::Log& log) {
   const int n = solver.getNumCols();
   const std::vector<double> lb0(solver.getColLower(), solver.getColLower() + n);
   const std::vector<double> ub0(solver.getColUpper(), solver.getColUpper() + n);
-  std::vector<double> result = Dive(solver, integers, deadline, search, log).run(rounds);
+  std::vector<double> result = Dive(solver, integers, deadline, search, rep, log).run(rounds);
   for (int c = 0; c < n; ++c)
     solver.setColBounds(c, lb0[static_cast<std::size_t>(c)], ub0[static_cast<std::size_t>(c)]);
   return result;

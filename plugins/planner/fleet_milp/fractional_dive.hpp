@@ -8,6 +8,7 @@
 
 #include "OsiClpSolverInterface.hpp"
 #include "deadline.hpp"
+#include "fleet_milp.hpp"
 #include "vertisim/sdk/log.hpp"
 
 namespace vertisim::plugins::planner {
@@ -33,10 +34,11 @@ using NeighbourhoodSearch = std::function<std::vector<double>(double seconds)>;
 // The column bounds are restored on return.
 //
 // `solver` holds an optimal LP of the MILP whose integer columns are `integers`; the dive stops
-// at `deadline`. `rounds` is set to the number of rounds (LP points looked at). `search` may be
-// empty (no end game).
+// at `deadline` (its re-solves too; they are counted in rep.lp_solves / lp_stopped). `rounds` is
+// set to the number of rounds (LP points looked at). `search` may be empty (no end game).
 std::vector<double> fractional_dive(OsiClpSolverInterface& solver, const std::vector<int>& integers,
-                                    Clock::time_point deadline, int& rounds,
-                                    const NeighbourhoodSearch& search, const sdk::Log& log);
+                                    const Deadline& deadline, int& rounds,
+                                    const NeighbourhoodSearch& search, MilpReport& rep,
+                                    const sdk::Log& log);
 
 }  // namespace vertisim::plugins::planner

@@ -1,4 +1,5 @@
-// Unit test of @NAME@: configured as the host configures it (vertisim/sdk/testing.hpp), then
+// Unit test of @NAME@: configured as the host configures it
+// (vertisim/sdk/testing.hpp), then
 // asked for charging times.
 #include <gtest/gtest.h>
 

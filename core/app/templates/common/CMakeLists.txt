@@ -1,5 +1,5 @@
-# @NAME@: a VertiSim++ @KIND@ plugin in a project of its own, built against an installed
-# VertiSim++ SDK:
+# @NAME@: a VertiSim++ @KIND@ plugin in a project of its own,
+# built against an installed VertiSim++ SDK:
 #   cmake -S . -B build -DCMAKE_PREFIX_PATH=<prefix where VertiSim++ is installed>
 #   cmake --build build && ctest --test-dir build
 cmake_minimum_required(VERSION 3.25)

@@ -3,5 +3,5 @@
 #include "@MODEL@.hpp"
 #include "vertisim/sdk/plugin.hpp"
 
-VERTISIM_PLUGINS(vertisim::sdk::entry<@MODEL@_plugin::@CLASS@>("@NAME@", "0.1.0",
-                                                               "@SUMMARY@"))
+VERTISIM_PLUGINS(vertisim::sdk::entry<@MODEL@_plugin::@CLASS@>(
+    "@NAME@", "0.1.0", "@SUMMARY@"))

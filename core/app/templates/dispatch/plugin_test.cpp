@@ -1,5 +1,5 @@
-// Unit test of @NAME@ on the SDK test kit: FakeNetwork is the NetworkView and the CommandSink
-// and records every command the policy gives.
+// Unit test of @NAME@ on the SDK test kit (vertisim/sdk/testing.hpp): FakeNetwork
+// is the NetworkView and the CommandSink, and records every command the policy gives.
 #include <gtest/gtest.h>
 
 #include "@MODEL@.hpp"

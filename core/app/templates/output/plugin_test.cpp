@@ -1,10 +1,12 @@
-// Unit test of @NAME@: configured as the host configures it (vertisim/sdk/testing.hpp), then
+// Unit test of @NAME@: configured as the host configures it
+// (vertisim/sdk/testing.hpp), then
 // fed one run.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
 
 #include "@MODEL@.hpp"
 #include "vertisim/sdk/testing.hpp"
@@ -16,8 +18,9 @@ namespace kit = vertisim::sdk::testing;
 using @MODEL@_plugin::@CLASS@;
 
 std::filesystem::path scratch_dir() {
+  const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
   const auto dir = std::filesystem::temp_directory_path() /
-                   ("@TARGET@_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+                   (std::string("@TARGET@_") + test->name());
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

@@ -56,7 +56,7 @@ inline sdk::PlanningInputs blank_instance(int vertiports, int steps, int levels,
   return in;
 }
 
-// DESIGN.md's charger curve: `power` × `efficiency` into the battery, constant up to the elbow
+// The cc_taper charger curve (docs/architecture.md §5.3): `power` × `efficiency` into the battery, constant up to the elbow
 // SoC, then a linear taper to zero at 100 %. Seconds from SoC a to b (a < b < 1).
 inline double taper_charge_time_s(double a, double b, double capacity_j = 160.0 * 3.6e6,
                                   double power_w = 350e3, double efficiency = 0.9,

@@ -409,6 +409,49 @@ TEST(FleetMilp, PlainAndStrengthenedAgreeOnRandomInstances) {
   EXPECT_GE(optimal_with_binding_parking, 1);
 }
 
+// The same rule on five-vertiport instances where both limits bind: at the vertiport whose
+// chargers the unlimited optimum uses most, one charger fewer than that peak; at the one where it
+// parks most aircraft, one pad fewer than that peak. Plain and strengthened must agree on status,
+// fleet, flights and objective.
+TEST(FleetMilp, PlainAndStrengthenedAgreeOnFiveVertiportInstancesWithBindingLimits) {
+  int optimal = 0;
+  for (std::uint64_t seed = 101; seed <= 106; ++seed) {
+    sdk::PlanningInputs in = test::random_instance(seed, 5, 8, 3, false);
+    const sdk::Plan free = solve_fleet_milp(in, options());
+    ASSERT_EQ(free.status, sdk::PlanStatus::optimal) << "seed " << seed << ": " << free.message;
+    const sdk::PlanOccupancy use = sdk::plan_occupancy(in, free);
+    auto busiest = [&](const std::vector<int>& counts) {
+      std::pair<int, int> best{0, 0};  // (peak, vertiport)
+      for (int i = 0; i < 5; ++i)
+        for (int t = 0; t < in.steps; ++t)
+          best = std::max(best, {counts[static_cast<std::size_t>(i * in.steps + t)], i});
+      return best;
+    };
+    const auto [charging, at_charger] = busiest(use.charging);
+    const auto [parked, at_pads] = busiest(use.ground);
+    in.chargers.assign(5, -1);
+    in.parking_pads.assign(5, -1);
+    in.chargers[static_cast<std::size_t>(at_charger)] = charging - 1;
+    in.parking_pads[static_cast<std::size_t>(at_pads)] = parked - 1;
+    EXPECT_FALSE(verify_plan(in, free).empty()) << "seed " << seed << ": the limits bind";
+    const sdk::Plan strong = solve_fleet_milp(in, options(Formulation::strengthened));
+    const sdk::Plan plain = solve_fleet_milp(in, options(Formulation::plain));
+    ASSERT_EQ(strong.status, plain.status)
+        << "seed " << seed << ": " << strong.message << " | " << plain.message;
+    if (strong.status != sdk::PlanStatus::optimal) continue;
+    ++optimal;
+    EXPECT_EQ(strong.fleet_size, plain.fleet_size) << "seed " << seed;
+    EXPECT_EQ(flights_of(strong), flights_of(plain)) << "seed " << seed;
+    EXPECT_NEAR(strong.objective, plain.objective, 1e-9) << "seed " << seed;
+    EXPECT_GE(flights_of(strong) + 100000 * strong.fleet_size,
+              flights_of(free) + 100000 * free.fleet_size)
+        << "seed " << seed << ": a limit cannot make the plan cheaper";
+    expect_valid(in, strong);
+    expect_valid(in, plain);
+  }
+  EXPECT_GE(optimal, 3);
+}
+
 // The synthetic paper instance (288 steps, 2 vertiports) at K = 4: the fractional dive at the
 // fleet LP bound finds a schedule with the LP's least number of flights, which is optimal
 // without branching. Both bounds are checked against the returned plan.

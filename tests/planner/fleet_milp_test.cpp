@@ -15,6 +15,7 @@
 
 #include "fake_clock.hpp"
 #include "planner_instances.hpp"
+#include "planner_test_support.hpp"
 
 namespace vertisim::plugins::planner {
 namespace {
@@ -23,20 +24,6 @@ std::string join(const std::vector<std::string>& lines) {
   std::string s;
   for (const std::string& l : lines) s += "\n  " + l;
   return s;
-}
-
-MilpOptions options(Formulation f = Formulation::strengthened) {
-  MilpOptions o;
-  o.formulation = f;
-  o.time_limit_s = 60.0;
-  o.log_level = 0;
-  return o;
-}
-
-long long flights_of(const sdk::Plan& plan) {
-  long long n = 0;
-  for (const sdk::PlannedFlight& f : plan.flights) n += f.count;
-  return n;
 }
 
 // Every solved plan is checked itself, not only its status.

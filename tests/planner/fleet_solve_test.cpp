@@ -11,23 +11,10 @@
 #include "fake_clock.hpp"
 #include "fleet_milp.hpp"
 #include "planner_instances.hpp"
+#include "planner_test_support.hpp"
 
 namespace vertisim::plugins::planner {
 namespace {
-
-MilpOptions quiet(Formulation f = Formulation::strengthened) {
-  MilpOptions o;
-  o.formulation = f;
-  o.time_limit_s = 60.0;
-  o.log_level = 0;
-  return o;
-}
-
-long long flights_of(const sdk::Plan& plan) {
-  long long n = 0;
-  for (const sdk::PlannedFlight& f : plan.flights) n += f.count;
-  return n;
-}
 
 // Two vertiports, 24 one-hour steps, `per_hour` flights each way every hour, τ = 1 step, κ
 // levels per flight (as in fleet_milp_test.cpp). With K = 2, κ = 1 and 1800 s per level the
@@ -48,7 +35,7 @@ bool contains(const std::string& text, const std::string& part) {
 }
 
 TEST(FleetSolve, ValidateRejectsBadInputsAndOptionsWithTheReason) {
-  const MilpOptions opt = quiet();
+  const MilpOptions opt = options();
   {
     sdk::PlanningInputs in = shuttle(2, 1, {1800.0, 1800.0});
     in.flight_steps.pop_back();
@@ -87,7 +74,7 @@ TEST(FleetSolve, ValidateRejectsBadInputsAndOptionsWithTheReason) {
 // Below K = 24 there is no coarse pass: nothing is lifted, no incumbent comes from it.
 TEST(FleetSolve, NoCoarsePassBelowTwentyFourLevels) {
   const sdk::PlanningInputs in = shuttle(2, 1, {1800.0, 1800.0});
-  const MilpOptions opt = quiet();
+  const MilpOptions opt = options();
   FleetSolve solve(in, opt);
   ASSERT_TRUE(solve.validate());
   solve.coarse_pass();
@@ -101,7 +88,7 @@ TEST(FleetSolve, NoCoarsePassBelowTwentyFourLevels) {
 
 TEST(FleetSolve, RootLpAndFleetBoundsGiveTheFleetAndFlightsBounds) {
   const sdk::PlanningInputs in = shuttle(2, 1, {1800.0, 1800.0});
-  const MilpOptions opt = quiet();
+  const MilpOptions opt = options();
   const int energy_free = energy_free_fleet_bound(in);  // before build() takes the solver lock
   FleetSolve solve(in, opt);
   ASSERT_TRUE(solve.validate());
@@ -127,7 +114,7 @@ TEST(FleetSolve, RootLpAndFleetBoundsGiveTheFleetAndFlightsBounds) {
 
 TEST(FleetSolve, SearchAtTheFleetBoundFindsTheKnownOptimum) {
   const sdk::PlanningInputs in = shuttle(2, 1, {1800.0, 1800.0});
-  const MilpOptions opt = quiet();
+  const MilpOptions opt = options();
   FleetSolve solve(in, opt);
   ASSERT_TRUE(solve.validate() && solve.root_lp());
   solve.fleet_bounds();
@@ -146,7 +133,7 @@ TEST(FleetSolve, SearchAtTheFleetBoundFindsTheKnownOptimum) {
 // with the next fleet" and the proven fleet bound rises to the searched fleet + 1.
 TEST(FleetSolve, SearchBelowTheBoundProvesThatFleetInfeasible) {
   const sdk::PlanningInputs in = shuttle(2, 1, {1800.0, 1800.0});
-  const MilpOptions opt = quiet();
+  const MilpOptions opt = options();
   FleetSolve solve(in, opt);
   ASSERT_TRUE(solve.validate() && solve.root_lp());
   solve.fleet_bounds();
@@ -158,7 +145,7 @@ TEST(FleetSolve, SearchBelowTheBoundProvesThatFleetInfeasible) {
 
 TEST(FleetSolve, PlainBranchAndCutFindsTheSameOptimum) {
   const sdk::PlanningInputs in = shuttle(2, 1, {1800.0, 1800.0});
-  const MilpOptions opt = quiet(Formulation::plain);
+  const MilpOptions opt = options(Formulation::plain);
   FleetSolve solve(in, opt);
   ASSERT_FALSE(solve.strengthened());
   ASSERT_TRUE(solve.validate() && solve.root_lp());
@@ -174,7 +161,7 @@ TEST(FleetSolve, PlainBranchAndCutFindsTheSameOptimum) {
 // vertiport gives 48 session-steps. Two departures from A in step 0 need two pads there in that
 // step. The LP relaxation is infeasible in both cases, and the diagnosis says which limit.
 TEST(FleetSolve, DiagnosisNamesChargersOrParking) {
-  const MilpOptions opt = quiet();
+  const MilpOptions opt = options();
   {
     sdk::PlanningInputs in = shuttle(2, 2, {1800.0, 1800.0}, 2);
     in.chargers = {1, 1};
@@ -222,7 +209,7 @@ TEST(FleetSolve, DiagnosisNamesChargersOrParking) {
 TEST(FleetSolve, PassedDeadlineStartsNoSolverStage) {
   test::FakeClock clock;
   clock.tick(1000.0);  // every reading after the first is past the deadline
-  MilpOptions opt = quiet();
+  MilpOptions opt = options();
   opt.clock = clock.function();
   test::PaperInstanceOptions o;
   o.levels = 32;
@@ -241,7 +228,7 @@ TEST(FleetSolve, PassedDeadlineStartsNoSolverStage) {
 TEST(FleetSolve, StagesAfterTheDeadlineDoNotStart) {
   const sdk::PlanningInputs in = shuttle(2, 1, {1800.0, 1800.0});
   test::FakeClock clock;
-  MilpOptions opt = quiet();
+  MilpOptions opt = options();
   opt.clock = clock.function();
   {
     FleetSolve solve(in, opt);
@@ -277,7 +264,7 @@ TEST(FleetSolve, DeadlineDuringTheRootLpStopsIt) {
   o.levels = 4;
   const sdk::PlanningInputs in = test::paper_instance(o);
   test::FakeClock clock;
-  MilpOptions opt = quiet();
+  MilpOptions opt = options();
   opt.time_limit_s = 5.0;
   opt.clock = clock.function();
   FleetSolve solve(in, opt);
@@ -300,7 +287,7 @@ TEST(FleetSolve, DeadlineDuringTheRootLpStopsIt) {
 TEST(FleetSolve, DeadlineDuringBranchAndCutStopsTheSearch) {
   const sdk::PlanningInputs in = test::random_instance(28, 3, 16, 5, true);
   test::FakeClock clock;
-  MilpOptions opt = quiet(Formulation::plain);
+  MilpOptions opt = options(Formulation::plain);
   opt.time_limit_s = 30.0;
   opt.clock = clock.function();
   FleetSolve solve(in, opt);

@@ -35,12 +35,12 @@ fleet:
   initial_soc: 100 %
   placement: {SFO: 8, SJC: 7, MRY: 5}
 
-# 15-minute steps and 8 levels of 10 %: the grid on which the planner proves this network's
-# optimum in about a minute (docs/performance.md, "Fleet-size MILP", scaling); 15-minute waits
-# aggregate the thinner directions into flights.
+# 10-minute steps and 16 levels of 5 %: the planner proves this network's optimum in 9-19 s
+# (docs/performance.md, "Fleet-size MILP", at network scale); 15-minute waits aggregate the
+# thinner directions into flights.
 planning:
-  step: 15 min
-  soc_levels: 8
+  step: 10 min
+  soc_levels: 16
   max_wait: 15 min
   limit_parking: true
 

@@ -50,9 +50,9 @@ fleet:
   initial_soc: 100 %
   placement: {SFO: 9, SJC: 8, LVK: 4, SCZ: 3, MRY: 6}
 
-# 15-minute steps and 8 levels of 10 %: the grid on which the planner proves this network's
-# optimum in about a minute (docs/performance.md, "Fleet-size MILP", scaling); 15-minute waits
-# aggregate the thinner directions into flights.
+# 15-minute steps and 8 levels of 10 %: the finest grid on which the planner proves this
+# network's optimum (36 aircraft in about 45 s; docs/performance.md, "Fleet-size MILP", at network
+# scale); 15-minute waits aggregate the thinner directions into flights.
 planning:
   step: 15 min
   soc_levels: 8

@@ -6,6 +6,20 @@ namespace @MODEL@_plugin {
 
 namespace sdk = vertisim::sdk;
 
+namespace {
+
+// Aircraft on the ground at `vertiport` or flying there: what its parking pads must hold.
+int parked_or_bound(const sdk::NetworkView& view, int vertiport) {
+  int count = 0;
+  for (int id = 0; id < view.aircraft_count(); ++id) {
+    const sdk::AircraftStatus a = view.aircraft(id);
+    if (a.vertiport == vertiport || a.destination == vertiport) ++count;
+  }
+  return count;
+}
+
+}  // namespace
+
 void @CLASS@::configure(const sdk::PluginContext& context) {
   log_ = context.log;
   max_wait_s_ = context.params.quantity("max_wait", "5 min", {0.0, 86400.0});
@@ -38,6 +52,10 @@ void @CLASS@::on_event(const sdk::NetworkEvent&, const sdk::NetworkView& view,
     const sdk::FlightEstimate flight =
         view.estimate_flight(here, destination, passengers, view.now_s());
     if (aircraft.soc - flight.soc_used >= spec.reserve_soc) {
+      // An aircraft that finds no pad free at its destination holds at the fix until it has:
+      // the trip waits instead.
+      if (parked_or_bound(view, destination) >= view.network().vertiports[destination].parking_pads)
+        continue;
       const sdk::CommandResult result = commands.fly({id, destination, passengers});
       if (!result) {
         ++rejected_;

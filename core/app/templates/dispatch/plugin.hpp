@@ -2,8 +2,9 @@
 // @NAME@: a dispatch policy. On every network event, each idle aircraft takes the passengers
 // waiting at its vertiport for the destination with the most of them, once they fill its seats
 // or the first of them has waited `max_wait` (until then it asks for a wakeup at that time),
-// when its charge covers the flight plus the reserve; an idle aircraft that lacks the energy
-// charges to `charge_to` where a charger is free. No repositioning.
+// when its charge covers the flight plus the reserve and a parking pad is left at the
+// destination (counting the aircraft parked there and flying there); an idle aircraft that
+// lacks the energy charges to `charge_to` where a charger is free. No repositioning.
 //
 // Parameters:
 //   max_wait:  5 min   plain numbers read in minutes

@@ -58,6 +58,17 @@ TEST(@CLASS@, ChargesAnAircraftThatLacksTheEnergy) {
   EXPECT_DOUBLE_EQ(net.charges[0].target_soc, 0.9);
 }
 
+TEST(@CLASS@, NeverFliesWhereNoPadIsLeft) {
+  kit::FakeNetwork net;  // 4 parking pads per vertiport
+  net.add_aircraft(A, 0.9);
+  for (int i = 0; i < 4; ++i) net.add_aircraft(B, 0.9, sdk::AircraftState::charging);
+  net.set_waiting(A, B, 4);
+  @CLASS@ policy;
+  kit::configure(policy);
+  policy.on_event(kit::passenger_arrived(A, B), net, net);
+  EXPECT_TRUE(net.flights.empty());
+}
+
 TEST(@CLASS@, RejectsUnknownParams) {
   @CLASS@ policy;
   EXPECT_THROW(kit::configure(policy, kit::params({{"charge_too", "90 %"}})), sdk::ParamError);

@@ -3,13 +3,7 @@
 # installed SDK (find_package(vertisim) through CMAKE_PREFIX_PATH), one after another with -j1,
 # runs its unit test, checks the host loads all of them, and runs a shipped scenario with the
 # scaffolded dispatch policy. Also: a non-empty folder and a bad kind or name are refused (exit 2).
-function(run)
-  execute_process(COMMAND ${ARGV} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT code EQUAL 0)
-    message(FATAL_ERROR "command failed (${code}): ${ARGV}\n${out}\n${err}")
-  endif()
-  set(last_output "${out}${err}" PARENT_SCOPE)
-endfunction()
+include("${CMAKE_CURRENT_LIST_DIR}/script_test_support.cmake")
 function(expect_bad_input pattern)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(NOT code EQUAL 2 OR NOT err MATCHES "${pattern}")

@@ -33,18 +33,6 @@ void expect_valid(const sdk::PlanningInputs& in, const sdk::Plan& plan) {
   for (int c : aircraft_at_cuts(in, plan)) EXPECT_EQ(c, plan.fleet_size);
 }
 
-// Two vertiports, 24 one-hour steps, one flight per hour in each direction, τ = 1 step (an
-// aircraft landing in step t+1 may leave again in step t+1), κ levels per flight.
-sdk::PlanningInputs shuttle(int levels, int kappa, std::vector<double> gamma_s, int per_hour = 1) {
-  sdk::PlanningInputs in = test::blank_instance(2, 24, levels, 1, kappa, 3600.0);
-  for (int t = 0; t < 24; ++t) {
-    in.flight_demand[in.index(0, 1, t)] = per_hour;
-    in.flight_demand[in.index(1, 0, t)] = per_hour;
-  }
-  in.charge_time_s = std::move(gamma_s);
-  return in;
-}
-
 // K = 2 levels, κ = 1, 1800 s per level: a full charge 0 -> 2 takes exactly one step.
 //
 // By hand: every step an aircraft either flies, charges or idles. 48 flights need 48 flying

@@ -16,20 +16,6 @@
 namespace vertisim::plugins::planner {
 namespace {
 
-// Two vertiports, 24 one-hour steps, `per_hour` flights each way every hour, τ = 1 step, κ
-// levels per flight (as in fleet_milp_test.cpp). With K = 2, κ = 1 and 1800 s per level the
-// optimum is 3 aircraft and 48 flights (fleet_milp_test.cpp proves it by hand), and both LP
-// bounds are met: fleet >= 3, flights >= 48.
-sdk::PlanningInputs shuttle(int levels, int kappa, std::vector<double> gamma_s, int per_hour = 1) {
-  sdk::PlanningInputs in = test::blank_instance(2, 24, levels, 1, kappa, 3600.0);
-  for (int t = 0; t < 24; ++t) {
-    in.flight_demand[in.index(0, 1, t)] = per_hour;
-    in.flight_demand[in.index(1, 0, t)] = per_hour;
-  }
-  in.charge_time_s = std::move(gamma_s);
-  return in;
-}
-
 bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }

@@ -56,8 +56,9 @@ inline sdk::PlanningInputs blank_instance(int vertiports, int steps, int levels,
   return in;
 }
 
-// The cc_taper charger curve (docs/architecture.md §5.3): `power` × `efficiency` into the battery, constant up to the elbow
-// SoC, then a linear taper to zero at 100 %. Seconds from SoC a to b (a < b < 1).
+// The cc_taper charger curve (docs/architecture.md §5.3): `power` × `efficiency` into the battery,
+// constant up to the elbow SoC, then a linear taper to zero at 100 %. Seconds from SoC a to b (a <
+// b < 1).
 inline double taper_charge_time_s(double a, double b, double capacity_j = 160.0 * 3.6e6,
                                   double power_w = 350e3, double efficiency = 0.9,
                                   double elbow = 0.2) {
@@ -75,7 +76,8 @@ inline double taper_charge_time_s(double a, double b, double capacity_j = 160.0 
 
 // γ_k for K levels of (1 - reserve) / K above the reserve; "full" means within `full_tolerance`
 // of 100 % SoC (the taper only reaches 100 % asymptotically).
-inline std::vector<double> taper_gammas(int levels, double reserve = 0.2, double full_tolerance = 0.005) {
+inline std::vector<double> taper_gammas(int levels, double reserve = 0.2,
+                                        double full_tolerance = 0.005) {
   std::vector<double> g;
   const double step = (1.0 - reserve) / levels;
   for (int k = 1; k <= levels; ++k) {
@@ -88,8 +90,8 @@ inline std::vector<double> taper_gammas(int levels, double reserve = 0.2, double
 
 // A small random instance for cross-checks: 2..V vertiports, few steps, random τ/κ per
 // departure step, sparse demand, increasing γ, optionally charger limits.
-inline sdk::PlanningInputs random_instance(std::uint64_t seed, int vertiports, int steps, int levels,
-                                           bool charger_limits = false) {
+inline sdk::PlanningInputs random_instance(std::uint64_t seed, int vertiports, int steps,
+                                           int levels, bool charger_limits = false) {
   SplitMix64 rng(seed);
   sdk::PlanningInputs in = blank_instance(vertiports, steps, levels, 1, 1);
   for (int i = 0; i < vertiports; ++i)
@@ -102,9 +104,11 @@ inline sdk::PlanningInputs random_instance(std::uint64_t seed, int vertiports, i
         in.flight_demand[ix] = rng.uniform() < 0.3 ? 1 + rng.below(2) : 0;
       }
     }
-  for (int k = 0; k < levels; ++k) in.charge_time_s[static_cast<std::size_t>(k)] = 100.0 + 60.0 * k + 80.0 * rng.uniform();
+  for (int k = 0; k < levels; ++k)
+    in.charge_time_s[static_cast<std::size_t>(k)] = 100.0 + 60.0 * k + 80.0 * rng.uniform();
   if (charger_limits)
-    for (int i = 0; i < vertiports; ++i) in.chargers[static_cast<std::size_t>(i)] = 1 + rng.below(3);
+    for (int i = 0; i < vertiports; ++i)
+      in.chargers[static_cast<std::size_t>(i)] = 1 + rng.below(3);
   return in;
 }
 
@@ -121,19 +125,19 @@ inline std::vector<double> airport_bank_profile() {
 
 struct PaperInstanceOptions {
   int vertiports = 2;
-  int levels = 32;               // K; 32 levels of 2.5 % from 20 to 100 %
-  double add = 500.0;            // passengers per vertiport per day (split over destinations)
-  int seats = 4;                 // a flight leaves when this many wait ...
-  double max_wait_s = 300.0;     // ... or when the first has waited this long
-  int chargers = -1;             // per vertiport; -1 = no limit
+  int levels = 32;            // K; 32 levels of 2.5 % from 20 to 100 %
+  double add = 500.0;         // passengers per vertiport per day (split over destinations)
+  int seats = 4;              // a flight leaves when this many wait ...
+  double max_wait_s = 300.0;  // ... or when the first has waited this long
+  int chargers = -1;          // per vertiport; -1 = no limit
   std::uint64_t seed = 20240501;
 };
 
 // The synthetic paper-size instance. Route i->j of length D_ij (80 miles for 2 vertiports,
 // 48..80 miles otherwise): flight time (34 ± 9.5) · D/80 minutes (24.5..43.5 min at 80 miles)
-// and SoC use (33.5 ± 8.5) % · D/80 by departure step, the sign flipping with direction (a tailwind one way is a
-// headwind the other way) and the amplitude following a diurnal wind cycle; τ and κ are
-// rounded up to whole steps and levels. Demand: Poisson arrivals per hour with the airport-bank
+// and SoC use (33.5 ± 8.5) % · D/80 by departure step, the sign flipping with direction (a tailwind
+// one way is a headwind the other way) and the amplitude following a diurnal wind cycle; τ and κ
+// are rounded up to whole steps and levels. Demand: Poisson arrivals per hour with the airport-bank
 // profile, aggregated into flights by the 4-passengers-or-5-minutes rule.
 inline sdk::PlanningInputs paper_instance(const PaperInstanceOptions& o = {}) {
   constexpr int S = 288;
@@ -151,7 +155,8 @@ inline sdk::PlanningInputs paper_instance(const PaperInstanceOptions& o = {}) {
     for (int j = 0; j < V; ++j) {
       if (i == j) continue;
       const int lo = std::min(i, j), hi = std::max(i, j);
-      const double miles = V == 2 ? 80.0 : 48.0 + 32.0 * static_cast<double>((lo * 7 + hi * 3) % 5) / 4.0;
+      const double miles =
+          V == 2 ? 80.0 : 48.0 + 32.0 * static_cast<double>((lo * 7 + hi * 3) % 5) / 4.0;
       const double scale = miles / 80.0;
       const double sign = i < j ? 1.0 : -1.0;
       // Diurnal wind: strongest in the afternoon, a second harmonic for a less regular day;
@@ -169,7 +174,8 @@ inline sdk::PlanningInputs paper_instance(const PaperInstanceOptions& o = {}) {
         const double minutes = scale * (34.0 + 9.5 * sign * w);
         const double soc = scale * (0.335 + 0.085 * sign * w);
         const std::size_t ix = in.index(i, j, t);
-        in.flight_steps[ix] = std::max(1, static_cast<int>(std::ceil(minutes * 60.0 / step_s - 1e-9)));
+        in.flight_steps[ix] =
+            std::max(1, static_cast<int>(std::ceil(minutes * 60.0 / step_s - 1e-9)));
         in.flight_levels[ix] = std::max(1, static_cast<int>(std::ceil(soc / level_soc - 1e-9)));
       }
       // Passengers i -> j.
@@ -192,7 +198,9 @@ inline sdk::PlanningInputs paper_instance(const PaperInstanceOptions& o = {}) {
         while (last + 1 < arrivals.size() && last + 1 - q < static_cast<std::size_t>(o.seats) &&
                arrivals[last + 1] <= first + o.max_wait_s)
           ++last;
-        const double depart = (last - q + 1 == static_cast<std::size_t>(o.seats)) ? arrivals[last] : first + o.max_wait_s;
+        const double depart = (last - q + 1 == static_cast<std::size_t>(o.seats))
+                                  ? arrivals[last]
+                                  : first + o.max_wait_s;
         const int step = static_cast<int>(std::floor(depart / step_s)) % S;
         ++in.flight_demand[in.index(i, j, step)];
         q = last + 1;

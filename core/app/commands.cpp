@@ -2,7 +2,10 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "app/scenario_run.hpp"
 
@@ -106,6 +109,134 @@ int plugins_command(const GlobalOptions& global, const std::string& scenario_fil
     std::printf("\nshadowed by a library of the same name earlier in the search path:\n");
     for (const auto& s : catalog.shadowed()) std::printf("  %s\n", s.string().c_str());
   }
+  return 0;
+}
+
+namespace {
+
+// "power (kW)", "fraction", "list of strings", "map (south, north, west, east)".
+std::string kind_text(const plugin::ParamInfo& p) {
+  switch (p.kind) {
+    case sdk::ParamKind::quantity: {
+      const auto unit = sdk::find_unit(p.unit);
+      return std::string(unit ? sdk::to_string(unit->dimension) : "quantity") + " (" + p.unit + ")";
+    }
+    case sdk::ParamKind::list: return p.unit.empty() ? "list" : "list of " + p.unit;
+    case sdk::ParamKind::map: return p.unit.empty() ? "map" : "map (" + p.unit + ")";
+    default: return sdk::to_string(p.kind);
+  }
+}
+
+std::string range_text(const plugin::ParamInfo& p) {
+  if (p.kind == sdk::ParamKind::choice && !p.range.empty()) return "one of " + p.range;
+  return p.range;
+}
+
+std::string default_text(const plugin::ParamInfo& p) {
+  if (!p.fallback.empty()) return p.fallback;
+  return p.range == "required" ? std::string() : std::string("none");
+}
+
+// A Markdown table cell: '|' escaped.
+std::string cell(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '|') out += '\\';
+    out += c;
+  }
+  return out;
+}
+
+void print_markdown(const plugin::PluginInfo& info) {
+  if (!info.declares_parameters) {
+    std::printf("`%s` does not declare its parameters.\n", info.name.c_str());
+    return;
+  }
+  if (info.parameters.empty()) {
+    std::printf("`%s` takes no parameters.\n", info.name.c_str());
+    return;
+  }
+  std::printf("| key | kind / unit | default | range | meaning |\n");
+  std::printf("|---|---|---|---|---|\n");
+  for (const auto& p : info.parameters) {
+    const std::string fallback = default_text(p);
+    const std::string range = range_text(p);
+    std::printf("| `%s` | %s | %s | %s | %s |\n", p.name.c_str(), cell(kind_text(p)).c_str(),
+                fallback.empty() ? "—" : ("`" + cell(fallback) + "`").c_str(),
+                range.empty() ? "—" : cell(range).c_str(), cell(p.doc).c_str());
+  }
+}
+
+void print_table(const plugin::PluginInfo& info) {
+  std::printf("%s: %s plugin, version %s\n", info.name.c_str(), sdk::to_string(info.kind),
+              info.version.c_str());
+  std::printf("library: %s\n", info.library.string().c_str());
+  std::printf("summary: %s\n", info.summary.c_str());
+  if (!info.declares_parameters) {
+    std::printf("\nparameters: not declared\n");
+    return;
+  }
+  if (info.parameters.empty()) {
+    std::printf("\nparameters: none\n");
+    return;
+  }
+  struct Row {
+    std::string name, kind, fallback, range, doc;
+  };
+  std::vector<Row> rows{{"NAME", "KIND/UNIT", "DEFAULT", "RANGE", "DOC"}};
+  for (const auto& p : info.parameters) {
+    const std::string fallback = default_text(p);
+    const std::string range = range_text(p);
+    rows.push_back({p.name, kind_text(p), fallback.empty() ? "-" : fallback,
+                    range.empty() ? "-" : range, p.doc});
+  }
+  // Widths in characters, not bytes (the docs use "≤", "α", "—").
+  const auto width = [](const std::string& s) {
+    std::size_t n = 0;
+    for (unsigned char c : s) n += (c & 0xC0) != 0x80;
+    return n;
+  };
+  std::size_t w[4] = {0, 0, 0, 0};
+  for (const auto& r : rows) {
+    w[0] = std::max(w[0], width(r.name));
+    w[1] = std::max(w[1], width(r.kind));
+    w[2] = std::max(w[2], width(r.fallback));
+    w[3] = std::max(w[3], width(r.range));
+  }
+  const auto padded = [&](const std::string& s, std::size_t n) {
+    return s + std::string(n - width(s), ' ');
+  };
+  std::printf("\nparameters:\n");
+  for (const auto& r : rows) {
+    std::printf("  %s  %s  %s  %s  %s\n", padded(r.name, w[0]).c_str(),
+                padded(r.kind, w[1]).c_str(), padded(r.fallback, w[2]).c_str(),
+                padded(r.range, w[3]).c_str(), r.doc.c_str());
+  }
+}
+
+}  // namespace
+
+int describe_plugin_command(const GlobalOptions& global, const std::string& scenario_file,
+                            const std::string& name, bool markdown) {
+  std::optional<config::Scenario> scenario;
+  if (!scenario_file.empty()) scenario = config::load_scenario(scenario_file);
+  const plugin::PluginCatalog catalog =
+      open_catalog(host_options(global), scenario ? &*scenario : nullptr);
+  const plugin::PluginInfo* info = catalog.find(name);
+  if (info == nullptr) {
+    std::vector<std::string> names;
+    for (const auto& p : catalog.plugins()) names.push_back(p.name);
+    const auto guess = sdk::closest_match(name, names);
+    std::string message = "plugins --describe: unknown plugin '" + name + "'";
+    if (guess) message += "; did you mean '" + *guess + "'?";
+    message += " (`vertisim plugins` lists them)";
+    std::fprintf(stderr, "vertisim: error: %s\n", message.c_str());
+    return 2;
+  }
+  if (markdown)
+    print_markdown(*info);
+  else
+    print_table(*info);
   return 0;
 }
 

@@ -34,6 +34,12 @@ int run_command(const GlobalOptions& global, const ScenarioOptions& scenario,
                 const RunCommandOptions& options);
 int validate_command(const GlobalOptions& global, const ScenarioOptions& scenario);
 int plugins_command(const GlobalOptions& global, const std::string& scenario_file);
+// `vertisim plugins --describe NAME [--markdown]`: the plugin's kind, version, library, summary
+// and its declared parameters (name, kind/unit, default, range, doc); with `markdown`, only the
+// parameter table as Markdown (the tables of docs/plugins.md). An unknown NAME returns 2 with the
+// closest name as a suggestion.
+int describe_plugin_command(const GlobalOptions& global, const std::string& scenario_file,
+                            const std::string& name, bool markdown);
 
 }  // namespace vertisim::app
 

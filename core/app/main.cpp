@@ -84,6 +84,12 @@ int main(int argc, char** argv) {
   std::string plugins_scenario;
   plugins->add_option("--scenario", plugins_scenario,
                       "Also search the plugins.path of this scenario");
+  std::string describe_name;
+  bool describe_markdown = false;
+  plugins->add_option("--describe", describe_name,
+                      "Print this plugin's kind, version, library and declared parameters");
+  plugins->add_flag("--markdown", describe_markdown,
+                    "With --describe: print only the parameter table, as Markdown");
 
   CLI::App* fly =
       cli.add_subcommand("fly", "Fly one flight of a scenario's route and print it phase by phase");
@@ -216,7 +222,12 @@ int main(int argc, char** argv) {
   try {
     if (*run) return run_command(global, scenario, run_options);
     if (*validate) return validate_command(global, scenario);
-    if (*plugins) return plugins_command(global, plugins_scenario);
+    if (*plugins) {
+      if (!describe_name.empty())
+        return describe_plugin_command(global, plugins_scenario, describe_name, describe_markdown);
+      if (describe_markdown) return fail(2, "plugins: --markdown needs --describe NAME");
+      return plugins_command(global, plugins_scenario);
+    }
     if (*fly) return fly_command(global, scenario, fly_options);
     if (*table) return flight_table_command(global, scenario, table_options);
     if (*plan_inputs) return plan_inputs_command(global, scenario, plan_options);

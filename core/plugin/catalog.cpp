@@ -58,6 +58,47 @@ std::string check_entry(const sdk::PluginEntry& e, std::size_t index) {
   return {};
 }
 
+const char* or_empty(const char* s) {
+  return s == nullptr ? "" : s;
+}
+
+// Reads the declared parameters of `e` into `out`; returns why they are malformed, or "".
+std::string read_parameters(const sdk::PluginEntry& e, std::vector<ParamInfo>& out) {
+  const std::string name = e.name;
+  sdk::ParamSpecList list;
+  try {
+    list = e.parameters();
+  } catch (...) {
+    return "plugin '" + name + "': its parameters() threw an exception";
+  }
+  if (list.count > 0 && list.items == nullptr)
+    return "plugin '" + name + "' declares " + std::to_string(list.count) +
+           " parameters but no list";
+  for (std::uint32_t i = 0; i < list.count; ++i) {
+    const sdk::ParamSpec& spec = list.items[i];
+    if (spec.name == nullptr || *spec.name == '\0')
+      return "plugin '" + name + "': declared parameter " + std::to_string(i) + " has no name";
+    ParamInfo p{spec.name,
+                spec.kind,
+                or_empty(spec.unit),
+                or_empty(spec.fallback),
+                or_empty(spec.range),
+                or_empty(spec.doc)};
+    if (static_cast<std::uint32_t>(spec.kind) >= sdk::kParamKindCount)
+      return "plugin '" + name + "': parameter '" + p.name + "' has unknown kind " +
+             std::to_string(static_cast<std::uint32_t>(spec.kind));
+    if (spec.kind == sdk::ParamKind::quantity && !sdk::find_unit(p.unit))
+      return "plugin '" + name + "': quantity parameter '" + p.name + "' has unknown unit '" +
+             p.unit + "'";
+    for (const auto& earlier : out) {
+      if (earlier.name == p.name)
+        return "plugin '" + name + "' declares parameter '" + p.name + "' twice";
+    }
+    out.push_back(std::move(p));
+  }
+  return {};
+}
+
 }  // namespace
 
 void rethrow_as_plugin_error(std::string_view plugin, std::string_view instance,
@@ -166,11 +207,18 @@ bool PluginCatalog::load_library(const std::filesystem::path& file) {
     return false;
   }
   std::vector<std::string> names;
+  std::vector<std::vector<ParamInfo>> declared(manifest->entry_count);
   for (std::uint32_t i = 0; i < manifest->entry_count; ++i) {
     const sdk::PluginEntry& e = manifest->entries[i];
     if (std::string why = check_entry(e, i); !why.empty()) {
       refuse(file, why);
       return false;
+    }
+    if (e.parameters != nullptr) {
+      if (std::string why = read_parameters(e, declared[i]); !why.empty()) {
+        refuse(file, why);
+        return false;
+      }
     }
     const std::string name = e.name;
     if (std::find(names.begin(), names.end(), name) != names.end()) {
@@ -188,7 +236,8 @@ bool PluginCatalog::load_library(const std::filesystem::path& file) {
   auto loaded = std::make_shared<const LoadedLibrary>(std::move(library));
   for (std::uint32_t i = 0; i < manifest->entry_count; ++i) {
     const sdk::PluginEntry& e = manifest->entries[i];
-    plugins_.push_back({e.name, e.kind, e.version, e.summary, file});
+    plugins_.push_back({e.name, e.kind, e.version, e.summary, file, e.parameters != nullptr,
+                        std::move(declared[i])});
     offers_.push_back({&e, loaded});
   }
   loaded_file_names_.push_back(file.filename().string());
@@ -260,6 +309,11 @@ PluginCatalog::Created PluginCatalog::create_configured(std::string_view name, s
       if (object) destroy(object);
     }
   } guard{object, offer.entry->destroy};
+  if (info.declares_parameters) {
+    std::vector<std::string> names;
+    for (const auto& p : info.parameters) names.push_back(p.name);
+    context.params.declare(info.name, std::move(names));
+  }
   guarded_call(info.name, context.instance, "configure", [&] { object->configure(context); });
   context.params.check_no_unknown_keys();
   guard.object = nullptr;

@@ -21,12 +21,24 @@
 
 namespace vertisim::plugin {
 
+// One declared parameter (sdk::ParamSpec), copied out of the library.
+struct ParamInfo {
+  std::string name;
+  sdk::ParamKind kind;
+  std::string unit;      // quantity: the unit of a plain number; list/map: what it holds
+  std::string fallback;  // the default as written, "" when required or none
+  std::string range;     // as text; choice: the allowed words
+  std::string doc;
+};
+
 struct PluginInfo {
   std::string name;
   sdk::PluginKind kind;
   std::string version;
   std::string summary;
   std::filesystem::path library;
+  bool declares_parameters = false;  // the entry has a parameters() list
+  std::vector<ParamInfo> parameters;
 };
 
 struct Refusal {

@@ -183,6 +183,10 @@ std::optional<std::string> closest_match(std::string_view word,
 struct Params::Access {
   std::set<std::pair<const ParamNode*, std::string>> known;
   std::set<const ParamNode*> visited_maps;
+  // Set by declare(): the map whose keys are declared, the plugin and its declared keys.
+  const ParamNode* declared_map = nullptr;
+  std::string plugin;
+  std::vector<std::string> declared;
 };
 
 Params::Params(const ParamNode& node, std::string path)
@@ -202,7 +206,31 @@ std::string Params::path_of(std::string_view key) const {
   return path_ + "." + std::string(key);
 }
 
+void Params::declare(std::string plugin, std::vector<std::string> names) const {
+  access_->declared_map = node_;
+  access_->plugin = std::move(plugin);
+  access_->declared = std::move(names);
+}
+
+void Params::declare(std::string plugin, ParamSpecList specs) const {
+  std::vector<std::string> names;
+  for (std::uint32_t i = 0; i < specs.count; ++i) names.emplace_back(specs.items[i].name);
+  declare(std::move(plugin), std::move(names));
+}
+
+void Params::check_declared(std::string_view key) const {
+  if (access_->declared_map != node_) return;
+  const auto& d = access_->declared;
+  if (std::find(d.begin(), d.end(), key) != d.end()) return;
+  const auto guess = closest_match(key, d);
+  throw std::logic_error("plugin '" + access_->plugin + "' reads parameter '" + std::string(key) +
+                         "' (" + path_of(key) + ") that its parameters() does not declare" +
+                         (guess ? "; did it mean '" + *guess + "'?" : std::string()) +
+                         " (declare every key the plugin reads)");
+}
+
 const ParamNode* Params::lookup(std::string_view key) const {
+  check_declared(key);
   access_->known.emplace(node_, std::string(key));
   const ParamNode* n = node_->find(key);
   if (n == nullptr || n->type == ParamNode::Type::null) return nullptr;
@@ -223,7 +251,10 @@ bool Params::has(std::string_view key) const {
 }
 
 void Params::allow(std::initializer_list<std::string_view> keys) const {
-  for (auto k : keys) access_->known.emplace(node_, std::string(k));
+  for (auto k : keys) {
+    check_declared(k);
+    access_->known.emplace(node_, std::string(k));
+  }
 }
 
 namespace {
@@ -563,8 +594,12 @@ void Params::check_unknown(const ParamNode& node, const std::string& path) const
   // Only maps some view was opened on are checked; a free-form subtree stays free-form.
   if (node.type != ParamNode::Type::map || !access_->visited_maps.contains(&node)) return;
   std::vector<std::string> known;
-  for (const auto& [n, key] : access_->known) {
-    if (n == &node) known.push_back(key);
+  if (access_->declared_map == &node) {
+    known = access_->declared;  // the declaration, in its order
+  } else {
+    for (const auto& [n, key] : access_->known) {
+      if (n == &node) known.push_back(key);
+    }
   }
   for (const auto& e : node.entries) {
     const std::string child_path = path.empty() ? e.key : path + "." + e.key;

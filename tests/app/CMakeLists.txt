@@ -46,3 +46,12 @@ add_test(NAME new_plugin_scaffold
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/new-plugin
     -P ${CMAKE_CURRENT_SOURCE_DIR}/new_plugin_test.cmake)
 set_tests_properties(new_plugin_scaffold PROPERTIES TIMEOUT 1800 ENVIRONMENT "VERTISIM_PLUGIN_PATH=")
+
+# docs/plugins.md: each plugin's parameter table is its `vertisim plugins --describe NAME
+# --markdown`; fails, printing the command that regenerates them, when one drifts.
+add_test(NAME plugin_docs_tables
+  COMMAND ${CMAKE_COMMAND}
+    -DVERTISIM=$<TARGET_FILE:vertisim>
+    -DDOC=${PROJECT_SOURCE_DIR}/docs/plugins.md
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/plugin_docs_test.cmake)
+set_tests_properties(plugin_docs_tables PROPERTIES ENVIRONMENT "VERTISIM_PLUGIN_PATH=")

@@ -91,6 +91,50 @@ TEST(Cli, PluginsReportsARefusedLibraryWithItsReason) {
   EXPECT_NE(r.output.find("libbroken.so: not a loadable library"), std::string::npos) << r.output;
 }
 
+TEST(Cli, PluginsDescribePrintsKindVersionLibraryAndTheParameterTable) {
+  const Result r = vertisim("plugins --describe charger.cc_taper");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  for (const char* text : {"charger.cc_taper: charger plugin, version 1.0.0", "library: ",
+                           "libvertisim_charger_cc_taper.so", "NAME            KIND/UNIT",
+                           "  power           power (kW)                     350 kW   > 0        "
+                           "what the charger draws",
+                           "  curve           list of {soc, power_fraction}  none"}) {
+    EXPECT_NE(r.output.find(text), std::string::npos) << text << "\n" << r.output;
+  }
+  const Result calm = vertisim("plugins --describe wind.calm");
+  EXPECT_EQ(calm.exit_code, 0) << calm.output;
+  EXPECT_NE(calm.output.find("parameters: none"), std::string::npos) << calm.output;
+}
+
+TEST(Cli, PluginsDescribeMarkdownPrintsOnlyTheTable) {
+  const Result r = vertisim("plugins --describe planner.fleet_milp --markdown");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output.rfind(
+                "| key | kind / unit | default | range | meaning |\n|---|---|---|---|---|\n", 0),
+            0u)
+      << r.output;
+  EXPECT_NE(r.output.find("| `time_limit` | time (s) | `60 s` | > 0 | wall clock, model building "
+                          "included |\n"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(
+      r.output.find("| `formulation` | choice | `strengthened` | one of strengthened, plain |"),
+      std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("library"), std::string::npos) << r.output;
+}
+
+TEST(Cli, PluginsDescribeOfAnUnknownPluginIsAUsageErrorWithASuggestion) {
+  const Result r = vertisim("plugins --describe dispatch.ondemand");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("vertisim: error: plugins --describe: unknown plugin "
+                          "'dispatch.ondemand'; did you mean 'dispatch.on_demand'?"),
+            std::string::npos)
+      << r.output;
+  const Result markdown_alone = vertisim("plugins --markdown");
+  EXPECT_EQ(markdown_alone.exit_code, 2) << markdown_alone.output;
+}
+
 TEST(Cli, ValidateAcceptsTheDefaultScenario) {
   const Result r = vertisim("validate " + kDefaultScenario);
   EXPECT_EQ(r.exit_code, 0) << r.output;

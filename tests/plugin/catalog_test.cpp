@@ -284,5 +284,81 @@ TEST(Catalog, PluginThatThrowsInACallBecomesAPluginErrorThatOutlivesTheLibrary) 
   EXPECT_EQ(message, "plugin 'wind.test' (plugins.wind) failed in wind: wind was told to fail");
 }
 
+TEST(Catalog, ReadsDeclaredParametersFromTheManifestWithoutCreatingAPlugin) {
+  PluginCatalog catalog;
+  ASSERT_TRUE(catalog.load_library(case_library("declared")));
+  const PluginInfo* info = catalog.find("wind.declared");
+  ASSERT_NE(info, nullptr);
+  EXPECT_TRUE(info->declares_parameters);
+  ASSERT_EQ(info->parameters.size(), 3u);
+  EXPECT_EQ(info->parameters[0].name, "speed");
+  EXPECT_EQ(info->parameters[0].kind, sdk::ParamKind::quantity);
+  EXPECT_EQ(info->parameters[0].unit, "m/s");
+  EXPECT_EQ(info->parameters[0].fallback, "10 m/s");
+  EXPECT_EQ(info->parameters[0].range, ">= 0");
+  EXPECT_EQ(info->parameters[0].doc, "wind speed");
+  EXPECT_EQ(info->parameters[2].name, "gust_speed");
+  // A library that does not declare: known as such, and its getters stay unchecked.
+  ASSERT_TRUE(catalog.load_library(case_library("good")));
+  EXPECT_FALSE(catalog.find("wind.test")->declares_parameters);
+}
+
+TEST(Catalog, EveryShippedPluginDeclaresItsParameters) {
+  PluginCatalog catalog;
+  catalog.scan({{VERTISIM_SHIPPED_PLUGIN_DIR, "build tree"}});
+  ASSERT_FALSE(catalog.plugins().empty());
+  for (const auto& p : catalog.plugins()) {
+    EXPECT_TRUE(p.declares_parameters) << p.name;
+    for (const auto& spec : p.parameters)
+      EXPECT_FALSE(spec.doc.empty()) << p.name << " " << spec.name;
+  }
+}
+
+TEST(Catalog, DeclaredKeyNotReadIsAcceptedAndAMisspeltOneSuggestsFromTheDeclaration) {
+  PluginCatalog catalog;
+  ASSERT_TRUE(catalog.load_library(case_library("declared")));
+  {
+    Harness h;
+    h.node.set("gust_speed", sdk::ParamNode::make_scalar("3 m/s"));
+    auto wind = catalog.create<sdk::WindModel>("wind.declared", h.context());
+    EXPECT_NEAR(wind->wind({}).east, 10.0, 1e-12);
+  }
+  Harness h;
+  h.node.set("gust_sped", sdk::ParamNode::make_scalar("3 m/s", {"s.yaml", 4, 19}));
+  h.node.entries.back().key_mark = {"s.yaml", 4, 7};
+  try {
+    catalog.create<sdk::WindModel>("wind.declared", h.context());
+    FAIL() << "expected an error";
+  } catch (const sdk::ParamError& e) {
+    EXPECT_STREQ(e.what(),
+                 "s.yaml:4:7: plugins.wind.params.gust_sped: unknown key 'gust_sped'; did you "
+                 "mean 'gust_speed'? (known keys: speed, gusty, gust_speed)");
+  }
+}
+
+TEST(Catalog, PluginReadingAnUndeclaredKeyFailsNamingThePluginAndTheKey) {
+  PluginCatalog catalog;
+  ASSERT_TRUE(catalog.load_library(case_library("declared")));
+  Harness h;
+  try {
+    catalog.create<sdk::WindModel>("wind.drifting", h.context());
+    FAIL() << "expected an error";
+  } catch (const PluginError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("plugin 'wind.drifting'"), std::string::npos) << what;
+    EXPECT_NE(what.find("reads parameter 'direction' (plugins.wind.params.direction) that its "
+                        "parameters() does not declare"),
+              std::string::npos)
+        << what;
+  }
+}
+
+TEST(Catalog, RefusesAMalformedDeclaration) {
+  const std::string reason = refusal_of("bad_declaration");
+  EXPECT_NE(reason.find("plugin 'wind.twice_declared' declares parameter 'speed' twice"),
+            std::string::npos)
+      << reason;
+}
+
 }  // namespace
 }  // namespace vertisim::plugin

@@ -21,6 +21,8 @@ namespace vertisim::plugins {
 
 class ConstantPowerAircraft final : public sdk::AircraftModel {
  public:
+  // The declared parameters (`vertisim plugins --describe`).
+  static sdk::ParamSpecList parameters();
   void configure(const sdk::PluginContext& context) override;
   sdk::AircraftSpec spec() const override { return spec_; }
   // The power of the query's phase group; the rest of the query is ignored.

@@ -39,6 +39,40 @@ void LiftCruiseAircraft::check() const {
     throw std::invalid_argument("aircraft.lift_cruise: passenger_mass must be >= 0");
 }
 
+sdk::ParamSpecList LiftCruiseAircraft::parameters() {
+  using K = sdk::ParamKind;
+  static constexpr sdk::ParamSpec specs[] = {
+      {"mtom", K::quantity, "kg", "2182 kg", "> 0", "maximum take-off mass; sizes the rotor disk"},
+      {"empty_mass", K::quantity, "kg", "1782 kg", "> 0",
+       "airframe and battery; + seats × passenger_mass ≤ mtom"},
+      {"passenger_mass", K::quantity, "kg", "100 kg", "[0, 1e6]", "mass of one passenger"},
+      {"seats", K::integer, "", "4", "[0, 1000]", "passenger seats"},
+      {"disk_loading", K::quantity, "kg/m2", "45.9 kg/m2", "> 0", "MTOM per rotor disk area"},
+      {"f", K::number, "", "1.03", "> 0", "fuselage interference correction"},
+      {"figure_of_merit", K::number, "", "0.8", "(0, 1]", "rotor figure of merit in hover"},
+      {"cd0", K::number, "", "0.015", "> 0", "parasite drag coefficient"},
+      {"wing_area", K::quantity, "m2", "13 m2", "> 0", "wing area"},
+      {"cl_max", K::number, "", "1.5", "> 0", "maximum lift coefficient"},
+      {"ld_cruise", K::number, "", "18", "> 0", "(L/D)max in cruise"},
+      {"cruise_ld_factor", K::number, "", "0.85", "> 0",
+       "factor on (L/D)max: the effective cruise L/D"},
+      {"ld_climb", K::number, "", "15.6", "> 0", "L/D in climb, descent and transitions"},
+      {"induced_factor_climb", K::number, "", "1.3333", "> 0", "induced power factor in climb"},
+      {"induced_factor_transition", K::number, "", "1", "> 0",
+       "induced power factor in transitions"},
+      {"eta_hover", K::fraction, "", "0.85", "(0, 1]", "powertrain efficiency in hover"},
+      {"eta_climb", K::fraction, "", "0.85", "(0, 1]", "powertrain efficiency in climb"},
+      {"eta_descent", K::fraction, "", "0.85", "(0, 1]", "powertrain efficiency in descent"},
+      {"eta_cruise", K::fraction, "", "0.9", "(0, 1]", "powertrain efficiency in cruise"},
+      {"battery_capacity", K::quantity, "kWh", "160 kWh", "> 0", "usable battery energy"},
+      {"reserve_soc", K::fraction, "", "20 %", "[0, 1]", "SoC kept in reserve at landing"},
+      {"cruise_airspeed", K::quantity, "mph", "150 mph", "> 0", "true airspeed in cruise"},
+      {"cap_wing_power_at_hover", K::boolean, "", "true", "",
+       "cap the wing-borne power at the hover power"},
+  };
+  return sdk::param_list(specs);
+}
+
 void LiftCruiseAircraft::configure(const sdk::PluginContext& context) {
   const sdk::Params& in = context.params;
   const LiftCruiseParams d;

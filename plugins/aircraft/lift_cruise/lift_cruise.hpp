@@ -57,6 +57,8 @@ struct LiftCruiseParams {
 
 class LiftCruiseAircraft final : public sdk::AircraftModel {
  public:
+  // The declared parameters (`vertisim plugins --describe`).
+  static sdk::ParamSpecList parameters();
   static constexpr double kGravity = 9.80665;
 
   LiftCruiseAircraft() = default;

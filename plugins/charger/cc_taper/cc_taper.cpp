@@ -32,6 +32,21 @@ void check_capacity(double capacity_j) {
 
 }  // namespace
 
+sdk::ParamSpecList CcTaperCharger::parameters() {
+  using K = sdk::ParamKind;
+  static constexpr sdk::ParamSpec specs[] = {
+      {"power", K::quantity, "kW", "350 kW", "> 0", "what the charger draws"},
+      {"efficiency", K::fraction, "", "0.9", "(0, 1]", "share that reaches the battery"},
+      {"elbow_soc", K::fraction, "", "20 %", "(0, 1)",
+       "end of the constant-power part (not with `curve`)"},
+      {"full_tolerance", K::fraction, "", "0.1 %", "[0, 50 %]",
+       "the battery counts as full at 100 % − tolerance"},
+      {"curve", K::list, "{soc, power_fraction}", "", "",
+       "instead of `elbow_soc`: the general curve, at least 2 breakpoints"},
+  };
+  return sdk::param_list(specs);
+}
+
 void CcTaperCharger::configure(const sdk::PluginContext& context) {
   const sdk::Params& params = context.params;
 

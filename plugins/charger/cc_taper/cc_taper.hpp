@@ -44,6 +44,8 @@ namespace vertisim::plugins {
 
 class CcTaperCharger final : public sdk::ChargerModel {
  public:
+  // The declared parameters (`vertisim plugins --describe`).
+  static sdk::ParamSpecList parameters();
   struct Breakpoint {
     double soc = 0.0;
     double power_fraction = 0.0;

@@ -22,6 +22,16 @@ void check_capacity(double capacity_j) {
 
 }  // namespace
 
+sdk::ParamSpecList ConstantRateCharger::parameters() {
+  using K = sdk::ParamKind;
+  static constexpr sdk::ParamSpec specs[] = {
+      {"power", K::quantity, "kW", "350 kW", "> 0", "what the charger draws"},
+      {"efficiency", K::fraction, "", "0.9", "(0, 1]",
+       "share of the power that reaches the battery"},
+  };
+  return sdk::param_list(specs);
+}
+
 void ConstantRateCharger::configure(const sdk::PluginContext& context) {
   const sdk::Params& params = context.params;
   const double power_w =

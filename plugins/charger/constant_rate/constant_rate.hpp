@@ -14,6 +14,8 @@ namespace vertisim::plugins {
 
 class ConstantRateCharger final : public sdk::ChargerModel {
  public:
+  // The declared parameters (`vertisim plugins --describe`).
+  static sdk::ParamSpecList parameters();
   void configure(const sdk::PluginContext& context) override;
   // power × efficiency below 100 % SoC, 0 at 100 %.
   double battery_power_w(double soc, double capacity_j) const override;

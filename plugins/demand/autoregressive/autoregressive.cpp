@@ -87,6 +87,20 @@ std::int64_t AutoregressiveDemand::poisson(std::mt19937_64& engine, double mean)
   return count;
 }
 
+sdk::ParamSpecList AutoregressiveDemand::parameters() {
+  using K = sdk::ParamKind;
+  static constexpr sdk::ParamSpec specs[] = {
+      {"passengers_per_direction_per_day", K::number, "", "500", "[0, 1e9]",
+       "ADD, expected arrivals per direction per day"},
+      {"alpha", K::number, "", "0", "(−1, 1)", "the AR coefficient α (0: independent hours)"},
+      {"hourly_profile", K::list, "24 numbers ≥ 0, or airport_banks, flat", "airport_banks", "",
+       "hour 0 first; normalised to sum 1"},
+      {"directions", K::list, "{from, to, passengers_per_day, hourly_profile}", "", "",
+       "per-direction overrides"},
+  };
+  return sdk::param_list(specs);
+}
+
 void AutoregressiveDemand::configure(const sdk::PluginContext& context) {
   const sdk::Params& params = context.params;
   seed_ = context.seed;

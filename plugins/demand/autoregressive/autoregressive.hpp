@@ -50,6 +50,8 @@ namespace vertisim::plugins {
 
 class AutoregressiveDemand final : public sdk::DemandModel {
  public:
+  // The declared parameters (`vertisim plugins --describe`).
+  static sdk::ParamSpecList parameters();
   using Profile = std::array<double, 24>;  // weights of hours 0..23, summing to 1
 
   // The built-in airport-bank profile in percent of the day (sums to 100).

@@ -95,6 +95,15 @@ void CsvDemand::fail(int line, int column, std::string problem, std::string hint
                         std::move(hint));
 }
 
+sdk::ParamSpecList CsvDemand::parameters() {
+  using K = sdk::ParamKind;
+  static constexpr sdk::ParamSpec specs[] = {
+      {"file", K::string, "", "", "required",
+       "arrivals file (time, origin, destination); relative to the scenario file"},
+  };
+  return sdk::param_list(specs);
+}
+
 void CsvDemand::configure(const sdk::PluginContext& context) {
   const sdk::Params& params = context.params;
   const std::string written = params.require_string("file");

@@ -40,6 +40,8 @@ namespace vertisim::plugins {
 
 class CsvDemand final : public sdk::DemandModel {
  public:
+  // The declared parameters (`vertisim plugins --describe`).
+  static sdk::ParamSpecList parameters();
   void configure(const sdk::PluginContext& context) override;
   // The file's passengers, sorted by time, then origin, then destination.
   std::vector<sdk::PassengerRequest> generate(const sdk::NetworkInfo& network,

@@ -26,6 +26,19 @@ std::mt19937_64 direction_engine(std::uint64_t seed, int origin, int destination
 
 }  // namespace
 
+sdk::ParamSpecList PoissonDemand::parameters() {
+  using K = sdk::ParamKind;
+  static constexpr sdk::ParamSpec specs[] = {
+      {"passengers_per_day", K::number, "", "500", "[0, 1e9]",
+       "expected arrivals per direction per day"},
+      {"passengers_per_hour", K::number, "", "", "[0, 1e9]",
+       "instead of `passengers_per_day`: arrivals per direction per hour"},
+      {"pairs", K::list, "[origin, destination]", "", "",
+       "the directions with demand; default every ordered pair"},
+  };
+  return sdk::param_list(specs);
+}
+
 void PoissonDemand::configure(const sdk::PluginContext& context) {
   const sdk::Params& params = context.params;
   seed_ = context.seed;

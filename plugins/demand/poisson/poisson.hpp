@@ -23,6 +23,8 @@ namespace vertisim::plugins {
 
 class PoissonDemand final : public sdk::DemandModel {
  public:
+  // The declared parameters (`vertisim plugins --describe`).
+  static sdk::ParamSpecList parameters();
   void configure(const sdk::PluginContext& context) override;
   // Every arrival in [0, horizon_s), sorted by time, then origin, then destination. Throws
   // sdk::ParamError, located on the `pairs` entry, for a vertiport id the network lacks.

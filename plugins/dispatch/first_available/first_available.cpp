@@ -14,6 +14,16 @@ struct FirstAvailableDispatch::Round {
   std::vector<int> bound_for;             // aircraft at or flying to each vertiport
 };
 
+sdk::ParamSpecList FirstAvailableDispatch::parameters() {
+  using K = sdk::ParamKind;
+  static constexpr sdk::ParamSpec specs[] = {
+      {"charge_to", K::fraction, "", "100 %", "[0, 1]", "target SoC of every charge"},
+      {"top_up_below", K::fraction, "", "60 %", "[0, 1]",
+       "an idle aircraft below this SoC charges"},
+  };
+  return sdk::param_list(specs);
+}
+
 void FirstAvailableDispatch::configure(const sdk::PluginContext& context) {
   charge_to_ = context.params.fraction("charge_to", 1.0);
   top_up_below_ = context.params.fraction("top_up_below", 0.6);

@@ -25,6 +25,8 @@ namespace vertisim::plugins {
 
 class FirstAvailableDispatch final : public sdk::DispatchPolicy {
  public:
+  // The declared parameters (`vertisim plugins --describe`).
+  static sdk::ParamSpecList parameters();
   void configure(const sdk::PluginContext& context) override;
   void on_event(const sdk::NetworkEvent& event, const sdk::NetworkView& view,
                 sdk::CommandSink& commands) override;

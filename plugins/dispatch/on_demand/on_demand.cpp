@@ -53,6 +53,24 @@ struct OnDemandDispatch::Round {
   }
 };
 
+sdk::ParamSpecList OnDemandDispatch::parameters() {
+  using K = sdk::ParamKind;
+  static constexpr sdk::ParamSpec specs[] = {
+      {"max_wait", K::quantity, "min", "5 min", ">= 0",
+       "longest wait of a trip's first passenger before it leaves with fewer than `seats`"},
+      {"charge_to", K::fraction, "", "100 %", "(0, 1]", "target SoC of every charge and top-up"},
+      {"top_up_below", K::fraction, "", "60 %", "[0, `charge_to`]",
+       "a ready idle aircraft below this SoC tops up where a charger is free"},
+      {"keep_ready", K::integer, "", "1", "[0, 1000000]",
+       "ready idle aircraft a top-up must leave at its vertiport"},
+      {"reposition", K::boolean, "", "true", "",
+       "reposition aircraft to a due trip with none to fly it, and swap to make room"},
+      {"energy_margin", K::fraction, "", "0 %", "[0, 1]",
+       "SoC kept above flight + reserve when choosing or judging an aircraft"},
+  };
+  return sdk::param_list(specs);
+}
+
 void OnDemandDispatch::configure(const sdk::PluginContext& context) {
   const auto& params = context.params;
   const double inf = std::numeric_limits<double>::infinity();

@@ -58,6 +58,8 @@ struct OnDemandParams {
 
 class OnDemandDispatch final : public sdk::DispatchPolicy {
  public:
+  // The declared parameters (`vertisim plugins --describe`).
+  static sdk::ParamSpecList parameters();
   OnDemandDispatch() = default;
   explicit OnDemandDispatch(const OnDemandParams& params) : p_(params) {}
 

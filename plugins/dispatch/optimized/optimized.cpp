@@ -23,6 +23,15 @@ double percentile(std::vector<double> v, double q) {
 
 }  // namespace
 
+sdk::ParamSpecList OptimizedDispatch::parameters() {
+  using K = sdk::ParamKind;
+  static constexpr sdk::ParamSpec specs[] = {
+      {"late_after", K::quantity, "min", "1 min", ">= 0",
+       "a flight commanded later than this after its planned time counts as late"},
+  };
+  return sdk::param_list(specs);
+}
+
 void OptimizedDispatch::configure(const sdk::PluginContext& context) {
   const auto& params = context.params;
   late_after_s_ =

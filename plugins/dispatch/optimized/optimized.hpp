@@ -57,6 +57,8 @@ namespace vertisim::plugins {
 
 class OptimizedDispatch final : public sdk::DispatchPolicy {
  public:
+  // The declared parameters (`vertisim plugins --describe`).
+  static sdk::ParamSpecList parameters();
   void configure(const sdk::PluginContext& context) override;
   bool needs_plan() const override { return true; }
   void on_event(const sdk::NetworkEvent& event, const sdk::NetworkView& view,

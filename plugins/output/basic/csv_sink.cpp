@@ -10,6 +10,15 @@
 
 namespace vertisim::plugins {
 
+sdk::ParamSpecList CsvSink::parameters() {
+  using K = sdk::ParamKind;
+  static constexpr sdk::ParamSpec specs[] = {
+      {"tables", K::list, "strings", "", "non-empty", "the tables to write; default every table"},
+      {"prefix", K::string, "", "", "no '/'", "put in front of each file name"},
+  };
+  return sdk::param_list(specs);
+}
+
 void CsvSink::configure(const sdk::PluginContext& context) {
   const sdk::Params& params = context.params;
   selected_ = params.strings("tables");

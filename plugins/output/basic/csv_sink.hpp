@@ -23,6 +23,8 @@ namespace vertisim::plugins {
 
 class CsvSink final : public sdk::OutputSink {
  public:
+  // The declared parameters (`vertisim plugins --describe`).
+  static sdk::ParamSpecList parameters();
   void configure(const sdk::PluginContext& context) override;
   // Creates the temporary files and writes their header rows. Throws std::runtime_error for an
   // unknown table in `tables` or a folder it cannot write.

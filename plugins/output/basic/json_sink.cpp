@@ -8,6 +8,14 @@
 
 namespace vertisim::plugins {
 
+sdk::ParamSpecList JsonSink::parameters() {
+  using K = sdk::ParamKind;
+  static constexpr sdk::ParamSpec specs[] = {
+      {"file", K::string, "", "summary.json", "", "the summary file, in the run's output folder"},
+  };
+  return sdk::param_list(specs);
+}
+
 void JsonSink::configure(const sdk::PluginContext& context) {
   file_name_ = context.params.string("file", "summary.json");
   try {

@@ -32,6 +32,8 @@ namespace vertisim::plugins {
 
 class JsonSink final : public sdk::OutputSink {
  public:
+  // The declared parameters (`vertisim plugins --describe`).
+  static sdk::ParamSpecList parameters();
   void configure(const sdk::PluginContext& context) override;
   void begin(const sdk::RunInfo& run) override;
   // Rows are not part of the summary: ignored.

@@ -92,6 +92,17 @@ SqliteSink::~SqliteSink() {
   abort();
 }
 
+sdk::ParamSpecList SqliteSink::parameters() {
+  using K = sdk::ParamKind;
+  static constexpr sdk::ParamSpec specs[] = {
+      {"file", K::string, "", "study.sqlite", "",
+       "the database; relative to the run's output folder"},
+      {"busy_timeout", K::quantity, "s", "30 s", "[0, 1 day]",
+       "how long to wait for another writer's lock"},
+  };
+  return sdk::param_list(specs);
+}
+
 void SqliteSink::configure(const sdk::PluginContext& context) {
   const sdk::Params& params = context.params;
   file_ = params.string("file", "study.sqlite");

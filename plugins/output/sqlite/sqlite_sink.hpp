@@ -50,6 +50,8 @@ namespace vertisim::plugins {
 
 class SqliteSink final : public sdk::OutputSink {
  public:
+  // The declared parameters (`vertisim plugins --describe`).
+  static sdk::ParamSpecList parameters();
   SqliteSink() = default;
   SqliteSink(const SqliteSink&) = delete;
   SqliteSink& operator=(const SqliteSink&) = delete;

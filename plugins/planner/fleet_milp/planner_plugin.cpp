@@ -5,6 +5,29 @@
 
 namespace vertisim::plugins::planner {
 
+sdk::ParamSpecList FleetMilpPlanner::parameters() {
+  using K = sdk::ParamKind;
+  static constexpr sdk::ParamSpec specs[] = {
+      {"time_limit", K::quantity, "s", "60 s", "> 0", "wall clock, model building included"},
+      {"relative_gap", K::fraction, "", "0", "[0, 1]",
+       "stop when (best − bound) / best ≤ this; 0 proves optimality"},
+      {"threads", K::integer, "", "1", "[1, 64]",
+       "CBC threads (its parallel search is not deterministic)"},
+      {"seed", K::integer, "", "the run's seed", "[0, 2147483647]", "CBC/CLP random seed"},
+      {"flight_weight", K::number, "", "1e-5", "[0, 1]",
+       "α of the objective fleet + α · flights; α · flights must stay below 1"},
+      {"formulation", K::choice, "", "strengthened", "strengthened, plain",
+       "`plain`: the paper's statement with every column integer"},
+      {"log_level", K::integer, "", "1", "[0, 4]",
+       "CBC's verbosity; its messages go to the log at debug level"},
+      {"model_file", K::string, "", "", "",
+       "write the MILP as built (MPS) to this file before solving"},
+      {"coarse_first", K::boolean, "", "true", "",
+       "with 24 or more (even) levels, solve on half the levels first for a first incumbent"},
+  };
+  return sdk::param_list(specs);
+}
+
 void FleetMilpPlanner::configure(const sdk::PluginContext& context) {
   const sdk::Params& params = context.params;
   constexpr double inf = std::numeric_limits<double>::infinity();

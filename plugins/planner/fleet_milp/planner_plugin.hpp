@@ -21,6 +21,8 @@ namespace vertisim::plugins::planner {
 
 class FleetMilpPlanner final : public sdk::FleetPlanner {
  public:
+  // The declared parameters (`vertisim plugins --describe`).
+  static sdk::ParamSpecList parameters();
   void configure(const sdk::PluginContext& context) override;
   sdk::Plan plan(const sdk::PlanningInputs& inputs) override;
 

@@ -9,6 +9,20 @@ namespace vertisim::plugins {
 ConstantWind::ConstantWind(double speed_mps, double from_rad)
     : base_(sdk::wind_from(speed_mps, from_rad)) {}
 
+sdk::ParamSpecList ConstantWind::parameters() {
+  using K = sdk::ParamKind;
+  static constexpr sdk::ParamSpec specs[] = {
+      {"speed", K::quantity, "m/s", "", "[0, 300 m/s]", "wind speed (required unless `levels`)"},
+      {"from", K::quantity, "deg", "", "",
+       "where the wind blows from, clockwise from true north (required unless `levels`)"},
+      {"power_law", K::map, "exponent, reference_altitude, ground_elevation", "", "",
+       "optional altitude profile of the speed"},
+      {"levels", K::list, "{altitude, speed, from}", "", "",
+       "instead of speed/from/power_law: wind by altitude"},
+  };
+  return sdk::param_list(specs);
+}
+
 void ConstantWind::configure(const sdk::PluginContext& context) {
   const sdk::Params& p = context.params;
   const sdk::Range speed_range{0.0, 300.0};
@@ -67,6 +81,10 @@ sdk::WindVector ConstantWind::wind(const sdk::WindQuery& q) const {
   if (h <= 0.0) return {};
   const double f = std::pow(h / reference_altitude_m_, exponent_);
   return sdk::WindVector{base_.east * f, base_.north * f};
+}
+
+sdk::ParamSpecList CalmWind::parameters() {
+  return {};
 }
 
 }  // namespace vertisim::plugins

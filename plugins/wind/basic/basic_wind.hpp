@@ -26,11 +26,15 @@ namespace vertisim::plugins {
 
 class CalmWind final : public sdk::WindModel {
  public:
+  // The declared parameters (`vertisim plugins --describe`).
+  static sdk::ParamSpecList parameters();
   sdk::WindVector wind(const sdk::WindQuery&) const override { return {}; }
 };
 
 class ConstantWind final : public sdk::WindModel {
  public:
+  // The declared parameters (`vertisim plugins --describe`).
+  static sdk::ParamSpecList parameters();
   struct Level {
     double altitude_m = 0.0;
     sdk::WindVector wind;

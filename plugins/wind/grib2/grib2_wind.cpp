@@ -270,6 +270,24 @@ windfield::WindField read_grib2_wind(const Grib2Options& opt) {
   return f;
 }
 
+sdk::ParamSpecList Grib2Wind::parameters() {
+  using K = sdk::ParamKind;
+  static constexpr sdk::ParamSpec specs[] = {
+      {"file", K::string, "", "", "", "one GRIB2 file (or `files`); relative to the scenario file"},
+      {"files", K::list, "strings", "", "", "several GRIB2 files"},
+      {"level_type", K::string, "", "heightAboveGround", "", "the GRIB2 level type of the wind"},
+      {"level", K::integer, "", "", "required", "the level (e.g. 80 for 80 m above ground)"},
+      {"bounds", K::map, "south, north, west, east", "", "", "crop to these degrees"},
+      {"interpolation", K::choice, "", "linear", "linear, nearest", "in space and time"},
+      {"neighbors", K::integer, "", "4", "[1, 16]", "grid points used around a query"},
+      {"time_origin", K::choice, "", "scenario", "scenario, data",
+       "time 0 of the data: the scenario start or the first record"},
+      {"outside_time", K::choice, "", "clamp", "clamp, error, wrap",
+       "a query outside the data's period"},
+  };
+  return sdk::param_list(specs);
+}
+
 void Grib2Wind::configure(const sdk::PluginContext& context) {
   const sdk::Params& p = context.params;
   Grib2Options opt;

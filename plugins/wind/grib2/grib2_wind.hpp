@@ -48,6 +48,8 @@ windfield::WindField read_grib2_wind(const Grib2Options& options);
 
 class Grib2Wind final : public sdk::WindModel {
  public:
+  // The declared parameters (`vertisim plugins --describe`).
+  static sdk::ParamSpecList parameters();
   Grib2Wind() = default;
   Grib2Wind(windfield::WindField field, double time_origin_unix_s)
       : field_(std::move(field)), origin_(time_origin_unix_s) {}

@@ -11,6 +11,20 @@ namespace vertisim::plugins {
 GriddedWind::GriddedWind(windfield::WindField field, double time_origin_unix_s)
     : field_(std::move(field)), origin_(time_origin_unix_s) {}
 
+sdk::ParamSpecList GriddedWind::parameters() {
+  using K = sdk::ParamKind;
+  static constexpr sdk::ParamSpec specs[] = {
+      {"file", K::string, "", "", "required", "the wind CSV; relative to the scenario file"},
+      {"interpolation", K::choice, "", "linear", "linear, nearest", "in space and time"},
+      {"neighbors", K::integer, "", "4", "[1, 16]", "grid points used around a query"},
+      {"time_origin", K::choice, "", "scenario", "scenario, data",
+       "time 0 of the data: the scenario start or the first record"},
+      {"outside_time", K::choice, "", "clamp", "clamp, error, wrap",
+       "a query outside the data's period"},
+  };
+  return sdk::param_list(specs);
+}
+
 void GriddedWind::configure(const sdk::PluginContext& context) {
   const sdk::Params& p = context.params;
   const std::string file =

@@ -23,6 +23,8 @@ namespace vertisim::plugins {
 
 class GriddedWind final : public sdk::WindModel {
  public:
+  // The declared parameters (`vertisim plugins --describe`).
+  static sdk::ParamSpecList parameters();
   GriddedWind() = default;
   // Direct construction (tests, benchmarks).
   GriddedWind(windfield::WindField field, double time_origin_unix_s);

@@ -80,6 +80,33 @@ void correlated_field(Normal& normal, std::size_t n_lat, std::size_t n_lon, doub
 
 }  // namespace
 
+sdk::ParamSpecList SyntheticWind::parameters() {
+  using K = sdk::ParamKind;
+  static constexpr sdk::ParamSpec specs[] = {
+      {"mean_speed", K::quantity, "m/s", "25.5 mph", "[0.001, 200 m/s]", "mean wind speed"},
+      {"speed_std", K::quantity, "m/s", "15.5 mph", "[0.001, 200 m/s]",
+       "standard deviation of the speed"},
+      {"direction", K::quantity, "deg", "226 deg", "", "mean direction the wind blows from"},
+      {"direction_std", K::quantity, "deg", "98 deg", "[0, 10 rad]",
+       "standard deviation of the direction"},
+      {"hourly_correlation", K::number, "", "0.98", "[0, 0.999999]",
+       "correlation of consecutive hours"},
+      {"correlation_length", K::quantity, "mi", "250 mi", "[1 m, 1e8 m]",
+       "spatial correlation length"},
+      {"years", K::number, "", "5", "[1/8766, 50]", "length of the generated record"},
+      {"bounds", K::map, "south, north, west, east", "36.4, 38.8, -122.1, -120.9", "",
+       "the area, in degrees"},
+      {"spacing", K::quantity, "mi", "8 mi", "[100 m, 1e7 m]", "grid spacing"},
+      {"reference_altitude", K::quantity, "ft", "1500 ft", "[0.001 m, 1e5 m]",
+       "altitude of the generated speeds"},
+      {"power_law_exponent", K::number, "", "0", "[0, 1]",
+       "altitude profile exponent (0: the same at every altitude)"},
+      {"seed", K::integer, "", "the plugin's seed", "[0, 9e18]", "seed of the generated record"},
+      {"interpolation", K::choice, "", "linear", "linear, nearest", "in space and time"},
+  };
+  return sdk::param_list(specs);
+}
+
 void SyntheticWind::configure(const sdk::PluginContext& context) {
   const sdk::Params& p = context.params;
   const SyntheticWindParams d;

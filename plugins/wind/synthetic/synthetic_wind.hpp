@@ -55,6 +55,8 @@ struct SyntheticWindParams {
 
 class SyntheticWind final : public sdk::WindModel {
  public:
+  // The declared parameters (`vertisim plugins --describe`).
+  static sdk::ParamSpecList parameters();
   SyntheticWind() = default;
   explicit SyntheticWind(const SyntheticWindParams& params) { generate(params); }
 

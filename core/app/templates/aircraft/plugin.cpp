@@ -18,6 +18,23 @@ double positive(const sdk::Params& params, const char* key, const char* fallback
 
 }  // namespace
 
+vertisim::sdk::ParamSpecList @CLASS@::parameters() {
+  using K = vertisim::sdk::ParamKind;
+  // name, kind, unit of a plain number, default, range, doc
+  static constexpr vertisim::sdk::ParamSpec specs[] = {
+      {"empty_mass", K::quantity, "kg", "2200 kg", "> 0", "airframe and battery"},
+      {"passenger_mass", K::quantity, "kg", "100 kg", "[0, 1e6]", "mass of one passenger"},
+      {"seats", K::integer, "", "4", "[1, 1000]", "passenger seats"},
+      {"battery", K::quantity, "kWh", "160 kWh", "> 0", "usable battery energy"},
+      {"reserve_soc", K::fraction, "", "0.2", "[0, 1)", "SoC kept in reserve at landing"},
+      {"cruise_speed", K::quantity, "mph", "150 mph", "> 0", "true airspeed in cruise"},
+      {"hover_power", K::quantity, "kW", "500 kW", "> 0", "power in hover"},
+      {"climb_power", K::quantity, "kW", "350 kW", "> 0", "power in climb and descent"},
+      {"cruise_power", K::quantity, "kW", "150 kW", "> 0", "power in cruise"},
+  };
+  return vertisim::sdk::param_list(specs);
+}
+
 void @CLASS@::configure(const sdk::PluginContext& context) {
   const sdk::Params& p = context.params;
   spec_.empty_mass_kg = positive(p, "empty_mass", "2200 kg");

@@ -7,6 +7,16 @@ namespace @MODEL@_plugin {
 
 namespace sdk = vertisim::sdk;
 
+vertisim::sdk::ParamSpecList @CLASS@::parameters() {
+  using K = vertisim::sdk::ParamKind;
+  // name, kind, unit of a plain number, default, range, doc
+  static constexpr vertisim::sdk::ParamSpec specs[] = {
+      {"power", K::quantity, "kW", "350 kW", "> 0", "what the charger draws"},
+      {"efficiency", K::fraction, "", "0.9", "(0, 1]", "share that reaches the battery"},
+  };
+  return vertisim::sdk::param_list(specs);
+}
+
 void @CLASS@::configure(const sdk::PluginContext& context) {
   const sdk::Params& p = context.params;
   const double power = p.quantity("power", "350 kW", {0.0, std::numeric_limits<double>::infinity()});

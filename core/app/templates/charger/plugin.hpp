@@ -12,6 +12,8 @@ namespace @MODEL@_plugin {
 
 class @CLASS@ final : public vertisim::sdk::ChargerModel {
  public:
+  // Every key configure() reads, declared once (`vertisim plugins --describe <name>`).
+  static vertisim::sdk::ParamSpecList parameters();
   void configure(const vertisim::sdk::PluginContext& context) override;
   double battery_power_w(double soc, double capacity_j) const override;
   double time_to_charge_s(double soc_from, double soc_to, double capacity_j) const override;

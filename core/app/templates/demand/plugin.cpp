@@ -8,6 +8,15 @@ namespace @MODEL@_plugin {
 
 namespace sdk = vertisim::sdk;
 
+vertisim::sdk::ParamSpecList @CLASS@::parameters() {
+  using K = vertisim::sdk::ParamKind;
+  // name, kind, unit of a plain number, default, range, doc
+  static constexpr vertisim::sdk::ParamSpec specs[] = {
+      {"passengers_per_direction_per_day", K::integer, "", "100", "[0, 1e7]", "passengers per direction per day"},
+  };
+  return vertisim::sdk::param_list(specs);
+}
+
 void @CLASS@::configure(const sdk::PluginContext& context) {
   per_day_ = context.params.integer("passengers_per_direction_per_day", 100, {0, 1e7});
   seed_ = context.seed;

@@ -16,6 +16,8 @@ namespace @MODEL@_plugin {
 
 class @CLASS@ final : public vertisim::sdk::DemandModel {
  public:
+  // Every key configure() reads, declared once (`vertisim plugins --describe <name>`).
+  static vertisim::sdk::ParamSpecList parameters();
   void configure(const vertisim::sdk::PluginContext& context) override;
   std::vector<vertisim::sdk::PassengerRequest> generate(const vertisim::sdk::NetworkInfo& network,
                                                         double horizon_s) override;

@@ -20,6 +20,16 @@ int parked_or_bound(const sdk::NetworkView& view, int vertiport) {
 
 }  // namespace
 
+vertisim::sdk::ParamSpecList @CLASS@::parameters() {
+  using K = vertisim::sdk::ParamKind;
+  // name, kind, unit of a plain number, default, range, doc
+  static constexpr vertisim::sdk::ParamSpec specs[] = {
+      {"max_wait", K::quantity, "min", "5 min", "[0, 1 day]", "longest wait of a trip's first passenger"},
+      {"charge_to", K::fraction, "", "1", "[0, 1]", "target SoC of every charge"},
+  };
+  return vertisim::sdk::param_list(specs);
+}
+
 void @CLASS@::configure(const sdk::PluginContext& context) {
   log_ = context.log;
   max_wait_s_ = context.params.quantity("max_wait", "5 min", {0.0, 86400.0});

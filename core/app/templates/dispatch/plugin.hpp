@@ -19,6 +19,8 @@ namespace @MODEL@_plugin {
 
 class @CLASS@ final : public vertisim::sdk::DispatchPolicy {
  public:
+  // Every key configure() reads, declared once (`vertisim plugins --describe <name>`).
+  static vertisim::sdk::ParamSpecList parameters();
   void configure(const vertisim::sdk::PluginContext& context) override;
   void on_event(const vertisim::sdk::NetworkEvent& event, const vertisim::sdk::NetworkView& view,
                 vertisim::sdk::CommandSink& commands) override;

@@ -8,6 +8,15 @@ namespace @MODEL@_plugin {
 
 namespace sdk = vertisim::sdk;
 
+vertisim::sdk::ParamSpecList @CLASS@::parameters() {
+  using K = vertisim::sdk::ParamKind;
+  // name, kind, unit of a plain number, default, range, doc
+  static constexpr vertisim::sdk::ParamSpec specs[] = {
+      {"file", K::string, "", "@MODEL@.txt", "", "the file written in the run's output folder"},
+  };
+  return vertisim::sdk::param_list(specs);
+}
+
 void @CLASS@::configure(const sdk::PluginContext& context) {
   file_ = context.params.string("file", "@MODEL@.txt");
   if (file_.empty() || file_.find('/') != std::string::npos)

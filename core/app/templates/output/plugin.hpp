@@ -18,6 +18,8 @@ namespace @MODEL@_plugin {
 
 class @CLASS@ final : public vertisim::sdk::OutputSink {
  public:
+  // Every key configure() reads, declared once (`vertisim plugins --describe <name>`).
+  static vertisim::sdk::ParamSpecList parameters();
   void configure(const vertisim::sdk::PluginContext& context) override;
   void begin(const vertisim::sdk::RunInfo& run) override;
   void row(std::size_t table, std::span<const vertisim::sdk::Value> values) override;

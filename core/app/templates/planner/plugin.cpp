@@ -7,6 +7,15 @@ namespace @MODEL@_plugin {
 
 namespace sdk = vertisim::sdk;
 
+vertisim::sdk::ParamSpecList @CLASS@::parameters() {
+  using K = vertisim::sdk::ParamKind;
+  // name, kind, unit of a plain number, default, range, doc
+  static constexpr vertisim::sdk::ParamSpec specs[] = {
+      {"time_limit", K::quantity, "s", "60 s", "[0, 1e9 s]", "wall-clock limit of a solve"},
+  };
+  return vertisim::sdk::param_list(specs);
+}
+
 void @CLASS@::configure(const sdk::PluginContext& context) {
   time_limit_s_ = context.params.quantity("time_limit", "60 s", {0.0, 1e9});
 }

@@ -14,6 +14,8 @@ namespace @MODEL@_plugin {
 
 class @CLASS@ final : public vertisim::sdk::FleetPlanner {
  public:
+  // Every key configure() reads, declared once (`vertisim plugins --describe <name>`).
+  static vertisim::sdk::ParamSpecList parameters();
   void configure(const vertisim::sdk::PluginContext& context) override;
   vertisim::sdk::Plan plan(const vertisim::sdk::PlanningInputs& inputs) override;
 

@@ -12,6 +12,8 @@ namespace @MODEL@_plugin {
 
 class @CLASS@ final : public vertisim::sdk::WindModel {
  public:
+  // Every key configure() reads, declared once (`vertisim plugins --describe <name>`).
+  static vertisim::sdk::ParamSpecList parameters();
   void configure(const vertisim::sdk::PluginContext& context) override;
   // Const and free of shared mutable state: flight tables call it from several threads.
   vertisim::sdk::WindVector wind(const vertisim::sdk::WindQuery& query) const override;

@@ -14,8 +14,9 @@ namespace vertisim::sdk {
 
 // 2: NetworkView::plan(), DispatchPolicy::needs_plan() and metrics(),
 // PlanningInputs::charge_steps(). 3: PlanningInputs::parking_pads. 4: CommandSink::wake_at()
-// returns a WakeupResult.
-inline constexpr std::uint32_t kAbiVersion = 4;
+// returns a WakeupResult. 5: PluginEntry::parameters (declared parameters, param_spec.hpp) and
+// Params::declare().
+inline constexpr std::uint32_t kAbiVersion = 5;
 inline constexpr const char* kManifestSymbol = "vertisim_plugin_manifest";
 
 // The families of plugins a scenario composes.

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "vertisim/sdk/abi.hpp"
+#include "vertisim/sdk/param_spec.hpp"
 #include "vertisim/sdk/units.hpp"
 
 namespace vertisim::sdk {
@@ -136,6 +137,14 @@ class VERTISIM_SDK_EXPORT Params {
   // A sequence of maps under `key`; empty when absent.
   std::vector<Params> list(std::string_view key) const;
 
+  // Declares the keys this map (a plugin's `params:`) may have: the host calls it with the
+  // plugin's parameters() before configure. From then on a getter (or has/allow) for a key of
+  // this map that is not declared throws std::logic_error naming `plugin` and the key, a bug in
+  // the plugin rather than in the scenario; check_no_unknown_keys accepts the declared keys and
+  // suggests the closest of them. Child maps and list items are not affected.
+  void declare(std::string plugin, std::vector<std::string> names) const;
+  void declare(std::string plugin, ParamSpecList specs) const;
+
   // Throws ParamError for the first key of this map (and of every child view taken from it)
   // that no getter asked for, with the closest known key as a suggestion.
   void check_no_unknown_keys() const;
@@ -147,6 +156,7 @@ class VERTISIM_SDK_EXPORT Params {
   struct Access;
   Params(const ParamNode& node, std::string path, std::shared_ptr<Access> access);
   const ParamNode* lookup(std::string_view key) const;
+  void check_declared(std::string_view key) const;
   const ParamNode& require(std::string_view key, std::string_view expected) const;
   void check_unknown(const ParamNode& node, const std::string& path) const;
 

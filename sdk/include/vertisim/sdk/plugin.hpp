@@ -10,11 +10,13 @@
 // its library is unloaded. Exceptions thrown from a plugin call are caught by the host and
 // reported with the plugin's name; derive them from std::exception (ParamError for bad input).
 
+#include <concepts>
 #include <cstdint>
 #include <string>
 
 #include "vertisim/sdk/abi.hpp"
 #include "vertisim/sdk/log.hpp"
+#include "vertisim/sdk/param_spec.hpp"
 #include "vertisim/sdk/params.hpp"
 
 namespace vertisim::sdk {
@@ -55,6 +57,9 @@ struct PluginEntry {
   const char* summary;  // one line for `vertisim plugins`
   CreateFn create;
   DestroyFn destroy;
+  // The plugin's declared parameters (T::parameters), read without creating the plugin;
+  // nullptr when the class declares none (then its getters are not checked against a list).
+  ParametersFn parameters;
 };
 
 // What the exported symbol returns. The first three fields never move: the host checks them
@@ -69,16 +74,25 @@ struct PluginManifest {
 
 using ManifestFn = const PluginManifest* (*)();
 
+// True when T declares its parameters: `static ParamSpecList parameters()` (param_spec.hpp).
+template <class T>
+concept DeclaresParameters = requires {
+  { T::parameters() } -> std::same_as<ParamSpecList>;
+};
+
 // Builds the entry of plugin class T; T derives from one of the seven kind interfaces, which
-// define T::kind.
+// define T::kind, and declares its parameters with a static parameters().
 template <class T>
 constexpr PluginEntry entry(const char* name, const char* version, const char* summary) {
+  ParametersFn parameters = nullptr;
+  if constexpr (DeclaresParameters<T>) parameters = &T::parameters;
   return PluginEntry{name,
                      T::kind,
                      version,
                      summary,
                      []() -> Plugin* { return new T(); },
-                     [](Plugin* p) { delete static_cast<T*>(p); }};
+                     [](Plugin* p) { delete static_cast<T*>(p); },
+                     parameters};
 }
 
 }  // namespace vertisim::sdk

@@ -11,6 +11,7 @@
 #include "vertisim/sdk/log.hpp"
 #include "vertisim/sdk/network.hpp"
 #include "vertisim/sdk/output_sink.hpp"
+#include "vertisim/sdk/param_spec.hpp"
 #include "vertisim/sdk/params.hpp"
 #include "vertisim/sdk/plugin.hpp"
 #include "vertisim/sdk/units.hpp"

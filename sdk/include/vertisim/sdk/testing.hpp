@@ -65,11 +65,13 @@ inline ScenarioInfo scenario() {
 
 // Configures `plugin` with `node` as its params (instance "plugins.test", its random stream's
 // seed `seed`), then rejects keys it did not read, as the host does: a misspelt key throws
-// ParamError.
+// ParamError. When PluginT declares its parameters, they are checked as the host checks them: a
+// getter for an undeclared key throws std::logic_error.
 template <class PluginT>
 void configure(PluginT& plugin, const ParamNode& node, std::uint64_t seed, const ScenarioInfo& info,
                Log log = {}) {
   const Params p(node, "plugins.test.params");
+  if constexpr (DeclaresParameters<PluginT>) p.declare("plugin under test", PluginT::parameters());
   const PluginContext context{p, log, info, "plugins.test", seed};
   plugin.configure(context);
   p.check_no_unknown_keys();

@@ -4,9 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
+#include <string>
 
 #include "geo/great_circle.hpp"
 #include "kernel/time.hpp"
@@ -888,6 +890,33 @@ void DaySimulation::flight_row(const AircraftAgent& a) {
 
 // ------------------------------------------------------------------ run
 
+// An error during the day names the simulation time it happened at, keeping its type (callers
+// tell bad input from a failing plugin by it); a located configuration error stays as it is.
+void DaySimulation::run_events() {
+  auto when = [this] {
+    const double t = now_s();
+    char buf[96];
+    std::snprintf(buf, sizeof buf,
+                  "at simulation time %.3f s (%02d:%02d:%06.3f after the start): ", t,
+                  static_cast<int>(t / 3600.0), static_cast<int>(std::fmod(t, 3600.0) / 60.0),
+                  std::fmod(t, 60.0));
+    return std::string(buf);
+  };
+  try {
+    sim_.run_until(to_ticks(inputs_.horizon_s + inputs_.operations.drain_s));
+  } catch (const sdk::ParamError&) {
+    throw;
+  } catch (const plugin::PluginError& e) {
+    throw plugin::PluginError(when() + e.what());
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(when() + e.what());
+  } catch (const std::logic_error& e) {
+    throw std::logic_error(when() + e.what());
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(when() + e.what());
+  }
+}
+
 DayResult DaySimulation::run() {
   if (ran_) throw std::logic_error("DaySimulation::run: a day runs once");
   ran_ = true;
@@ -913,7 +942,7 @@ DayResult DaySimulation::run() {
         notify({sdk::NetworkEventType::start, 0.0});
       },
       -1);
-  sim_.run_until(to_ticks(inputs_.horizon_s + inputs_.operations.drain_s));
+  run_events();
   for (auto& a : aircraft_) {
     // Close the time accounts, and account for energy drawn but not yet settled (an aircraft
     // still flying or holding at the end).

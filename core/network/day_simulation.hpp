@@ -142,6 +142,7 @@ class DaySimulation final : private sdk::NetworkView, private sdk::CommandSink {
   DayResult run();
 
  private:
+  void run_events();  // the kernel until the horizon and drain; errors name the time
   friend class DaySimulationTestPeer;
 
   // NetworkView

@@ -460,7 +460,34 @@ TEST(DaySimulation, PolicyThatThrowsBecomesAPluginErrorNamingIt) {
     FAIL() << "expected an error";
   } catch (const plugin::PluginError& e) {
     EXPECT_STREQ(e.what(),
-                 "plugin 'dispatch.buggy' (plugins.dispatch) failed in on_event: policy bug");
+                 "at simulation time 0.000 s (00:00:00.000 after the start): plugin "
+                 "'dispatch.buggy' (plugins.dispatch) failed in on_event: policy bug");
+  }
+}
+
+// An error later in the day names the simulation time of the event it happened in.
+TEST(DaySimulation, AnErrorDuringTheDayNamesItsSimulationTime) {
+  DayInputs in = two_vertiports(1, 1);
+  in.passengers = {{4321.5, 0, 1}};  // 01:12:01.500
+  double failed_at = -1.0;
+  ScriptedPolicy policy(
+      [&](const sdk::NetworkEvent& e, const sdk::NetworkView&, sdk::CommandSink&) {
+        if (e.type != NetworkEventType::passenger_arrived) return;
+        failed_at = e.time_s;
+        throw std::runtime_error("policy bug");
+      });
+  FlatCharger charger(315e3);
+  DaySimulation day(in, policy, "dispatch.buggy", charger, "test.charger", half_hour);
+  try {
+    day.run();
+    FAIL() << "expected an error";
+  } catch (const plugin::PluginError& e) {
+    EXPECT_EQ(failed_at, 4321.5);
+    EXPECT_EQ(std::string(e.what()).rfind(
+                  "at simulation time 4321.500 s (01:12:01.500 after the start): ", 0),
+              0u)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("failed in on_event: policy bug"), std::string::npos);
   }
 }
 

@@ -9,16 +9,9 @@
 #include <numeric>
 
 #include "network/day_simulation.hpp"
+#include "vertisim/sdk/statistics.hpp"
 
 namespace vertisim::network {
-
-double quantile(const std::vector<double>& v, double q) {
-  if (v.empty()) return 0.0;
-  const double pos = q * static_cast<double>(v.size() - 1);
-  const auto lo = static_cast<std::size_t>(std::floor(pos));
-  const auto hi = static_cast<std::size_t>(std::ceil(pos));
-  return v[lo] + (v[hi] - v[lo]) * (pos - static_cast<double>(lo));
-}
 
 SampleStats sample_stats(std::vector<double> v) {
   SampleStats s;
@@ -26,8 +19,8 @@ SampleStats sample_stats(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   s.count = v.size();
   s.mean = std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
-  s.p50 = quantile(v, 0.5);
-  s.p95 = quantile(v, 0.95);
+  s.p50 = sdk::quantile_of_sorted(v, 0.5);
+  s.p95 = sdk::quantile_of_sorted(v, 0.95);
   s.max = v.back();
   return s;
 }

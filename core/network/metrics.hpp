@@ -13,11 +13,8 @@ struct SampleStats {
   double max = 0.0;
 };
 
-// Mean, linear-interpolated percentiles (p = q·(n−1) between order statistics) and maximum; all
-// zero for an empty sample.
+// Mean, percentiles (sdk::quantile, the project's one definition) and maximum; all zero for an
+// empty sample.
 SampleStats sample_stats(std::vector<double> values);
-
-// The q-quantile (0..1) of `sorted` (ascending), interpolating linearly; 0 when empty.
-double quantile(const std::vector<double>& sorted, double q);
 
 }  // namespace vertisim::network

@@ -7,19 +7,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "vertisim/sdk/statistics.hpp"
+
 namespace vertisim::plugins {
 namespace {
 
 constexpr double kTimeEps = 1e-6;  // s
 constexpr double kSocEps = 1e-9;   // SoC values of planned levels are compared exactly
-
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  // Nearest rank: the smallest value with at least q of the sample at or below it.
-  const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size())));
-  return v[std::min(v.size() - 1, rank == 0 ? 0 : rank - 1)];
-}
 
 }  // namespace
 
@@ -267,7 +261,7 @@ std::vector<sdk::Metric> OptimizedDispatch::metrics() const {
       {"plan.flights.after_horizon", count(after), "1"},
       {"plan.late_flights", count(late), "1"},
       {"plan.flight_delay_s.mean", mean(delays), "s"},
-      {"plan.flight_delay_s.p95", percentile(delays, 0.95), "s"},
+      {"plan.flight_delay_s.p95", sdk::quantile(delays, 0.95), "s"},
       {"plan.flight_delay_s.max", max(delays), "s"},
       {"plan.charges.planned", count(charges), "1"},
       {"plan.charges.started", count(started), "1"},

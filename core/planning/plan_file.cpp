@@ -219,18 +219,14 @@ sdk::RunPlan read_plan_json(const std::filesystem::path& file,
   long long at_start = 0;
   for (int n : plan.initial_idle) at_start += n;
   for (const auto& f : plan.flights)
-    if (f.departure_step +
-            run.inputs.flight_steps[run.inputs.index(f.origin, f.destination, f.departure_step)] >=
-        run.inputs.steps)
-      at_start += f.count;
+    if (sdk::arc_end(run.inputs, f).crosses_day_end) at_start += f.count;
   for (const auto& c : plan.charges) {
-    const int d = run.inputs.charge_steps(c.from_level, c.to_level);
-    if (d < 0) {
+    if (run.inputs.charge_steps(c.from_level, c.to_level) < 0) {
       p.child("charges").fail("to_level", "a charge session from level " +
                                               std::to_string(c.from_level) + " to " +
                                               std::to_string(c.to_level) + " never ends");
     }
-    if (c.start_step + d >= run.inputs.steps) at_start += c.count;
+    if (sdk::arc_end(run.inputs, c).crosses_day_end) at_start += c.count;
   }
   if (at_start != plan.fleet_size) {
     p.fail("fleet_size", "is " + std::to_string(plan.fleet_size) +

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "app/scenario_run.hpp"
+#include "vertisim/sdk/atomic_file.hpp"
 
 namespace vertisim::app {
 
@@ -52,6 +53,16 @@ int run_command(const GlobalOptions& global, const ScenarioOptions& scenario_opt
   run.write_outputs = !options.no_outputs;
   const RunReport report = run_scenario(scenario, plugins, run);
   print_summary(scenario, report);
+  if (!options.result.empty()) {
+    // One metric a line, name TAB value TAB unit: what `vertisim sweep` reads back.
+    sdk::AtomicFile out(options.result);
+    char value[32];
+    for (const sdk::Metric& m : report.summary.metrics) {
+      std::snprintf(value, sizeof value, "%.17g", m.value);
+      out.stream() << m.name << '\t' << value << '\t' << m.unit << '\n';
+    }
+    out.commit();
+  }
   return 0;
 }
 

@@ -25,6 +25,8 @@ struct ScenarioOptions {
 struct RunCommandOptions {
   std::optional<std::filesystem::path> output_dir;
   bool no_outputs = false;
+  // Also write the summary's metrics here, one a line: name TAB value TAB unit (%.17g), atomically.
+  std::filesystem::path result;
 };
 
 // Loads the scenario with --set and --seed applied (--seed wins over a --set seed=...).
@@ -104,6 +106,11 @@ struct CompareOptions {
   std::vector<Variant> variants;  // empty: heuristic (dispatch.on_demand) vs optimized
   std::filesystem::path output;   // the table as CSV; default <outputs.dir>/compare.csv
   bool variant_outputs = false;   // also write each variant's run outputs to <dir>/<variant>/
+  // --replications R: each variant runs with the seeds seed .. seed + R − 1 (the scenario's seed
+  // or --seed first; the same seeds for every variant, common random numbers); the table then
+  // shows mean ± 95 % CI and the paired differences against the baseline, the CSV a tidy layout.
+  std::size_t replications = 1;
+  std::string baseline;  // --baseline NAME: the paired differences are against it (default: first)
 };
 
 // Runs the scenario once per variant (same seed and demand) and prints a side-by-side table of
@@ -111,7 +118,9 @@ struct CompareOptions {
 // metric the dispatch policies report (metrics()); writes it as CSV. A variant that swaps a
 // slot's plugin gets that plugin's default params unless it sets them. Bad input in a variant
 // throws sdk::ParamError naming it, before any run; a variant whose run fails is marked failed
-// (with the reason) and the others run; returns 1 when any failed.
+// (with the reason) and the others run; returns 1 when any failed. With replications > 1 every
+// run of a variant is one seed, a failed run counts against its variant's n, and the statistics
+// are those of its ok runs (sweep/replication_statistics.hpp).
 int compare_command(const GlobalOptions& global, const ScenarioOptions& scenario,
                     const CompareOptions& options);
 
@@ -147,5 +156,30 @@ struct NewPluginOptions {
 // SDK test kit, CMakeLists.txt with find_package(vertisim), a scenario snippet and a README.
 // Returns 2, with one error line, for an unknown kind, a bad name or a non-empty folder.
 int new_plugin_command(const NewPluginOptions& options);
+
+}  // namespace vertisim::app
+
+namespace vertisim::app {
+
+struct SweepOptions {
+  std::filesystem::path file;          // the sweep YAML
+  std::vector<std::string> overrides;  // --set key.path=value, on the sweep file
+  bool dry_run = false;                // list the runs and stop
+  bool report = false;                 // write <output>/report/ from the database and stop
+  bool no_figures = false;             // --report without the figures
+  bool collect = false;                // merge <output>/shards/*.sqlite and stop
+  std::string backend = "local";       // local or slurm
+  std::optional<unsigned> jobs;        // local workers (default: the sweep's jobs, else cores)
+  std::string shard;                   // "K/N": run only shard K of N (a Slurm array task)
+  std::optional<int> shards;           // slurm: array tasks (default: the sweep's slurm.shards)
+  bool wait = false;                   // slurm: follow the array, then collect
+  double run_time_limit_s = 0;         // 0: none; a run taking longer is killed and failed
+};
+
+// `vertisim sweep` (docs/sweep.md): expands the sweep, checks every run's scenario, then runs
+// what the database does not have yet, one process per run (or submits a Slurm job array), and
+// records each run as it finishes. Exit 0 when every run is ok, 1 when some failed, 2 for bad
+// input, 128 + signal when interrupted (the database stays consistent; run again to resume).
+int sweep_command(const GlobalOptions& global, const SweepOptions& options);
 
 }  // namespace vertisim::app

@@ -74,6 +74,9 @@ int main(int argc, char** argv) {
   run->add_option("-o,--output", run_options.output_dir,
                   "Output folder (default: the scenario's outputs.dir)");
   run->add_flag("--no-outputs", run_options.no_outputs, "Simulate without writing any output");
+  run->add_option("--result", run_options.result,
+                  "Also write the metrics here, one a line: name TAB value TAB unit (what "
+                  "`vertisim sweep` reads back from each run)");
 
   CLI::App* validate = cli.add_subcommand(
       "validate", "Check a scenario and its plugins' parameters without running it");
@@ -163,6 +166,15 @@ int main(int argc, char** argv) {
                       "CSV file of the table (default: <outputs.dir>/compare.csv)");
   compare->add_flag("--variant-outputs", compare_options.variant_outputs,
                     "Also write each variant's outputs to <outputs.dir>/compare/<variant>/");
+  compare
+      ->add_option("--replications", compare_options.replications,
+                   "Run each variant with R seeds, seed .. seed+R-1, the same for every variant; "
+                   "the table shows mean ± 95 % CI and paired differences against the baseline")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{100000}))
+      ->capture_default_str();
+  compare->add_option("--baseline", compare_options.baseline,
+                      "With --replications: the variant the others are paired against (default: "
+                      "the first)");
   compare->footer(
       "Each variant is the scenario with --set, then the variant's assignments, in order. When a "
       "variant swaps the plugin of a slot (plugins.dispatch.plugin=dispatch.optimized) and does "
@@ -170,6 +182,34 @@ int main(int argc, char** argv) {
       "(params keys the variant does set apply on top of them). Bad input in any variant stops "
       "compare before the first run (exit 2); a variant whose run fails is marked failed, with its "
       "reason, in the table and the CSV, the others still run, and compare exits 1.");
+
+  CLI::App* sweep = cli.add_subcommand(
+      "sweep", "Variants x grid x replications of a scenario: one process per run, a results "
+               "database, statistics and a report; locally or on Slurm");
+  SweepOptions sweep_options;
+  sweep->add_option("sweep", sweep_options.file, "Sweep YAML file (docs/sweep.md)")->required();
+  sweep->add_option("--set", sweep_options.overrides,
+                    "Override a sweep value: key.path=value (repeatable)");
+  sweep->add_flag("--dry-run", sweep_options.dry_run, "List the runs with their ids and stop");
+  sweep->add_flag("--report", sweep_options.report,
+                  "Write <output>/report/ (statistics, differences, figures, report.html) from "
+                  "the database and stop");
+  sweep->add_flag("--no-figures", sweep_options.no_figures, "With --report: no figures");
+  sweep->add_flag("--collect", sweep_options.collect,
+                  "Merge the shard databases of a Slurm sweep into sweep.sqlite and stop");
+  sweep->add_option("--backend", sweep_options.backend, "local or slurm")
+      ->check(CLI::IsMember({"local", "slurm"}))
+      ->capture_default_str();
+  sweep->add_option("--jobs", sweep_options.jobs,
+                    "Runs at a time (default: the sweep's jobs, else every core)");
+  sweep->add_option("--shard", sweep_options.shard,
+                    "K/N: run only shard K of N (what each Slurm array task runs)");
+  sweep->add_option("--shards", sweep_options.shards,
+                    "slurm: array tasks (default: the sweep's slurm.shards)");
+  sweep->add_flag("--wait", sweep_options.wait,
+                  "slurm: follow the job array until it ends, then collect");
+  sweep->add_option("--run-time-limit", sweep_options.run_time_limit_s,
+                    "Seconds a run may take before it is killed and recorded failed (0: none)");
 
   CLI::App* study =
       cli.add_subcommand("study",
@@ -233,6 +273,7 @@ int main(int argc, char** argv) {
     if (*plan_inputs) return plan_inputs_command(global, scenario, plan_options);
     if (*plan) return plan_command(global, scenario, plan_options);
     if (*study) return study_command(global, study_options);
+    if (*sweep) return sweep_command(global, sweep_options);
     if (*new_plugin) return new_plugin_command(new_plugin_options);
     if (*compare) {
       for (const auto& text : variant_texts)

@@ -576,18 +576,28 @@ std::string describe(const ProcessResult& r) {
 }
 
 std::string last_error_line(std::string_view text) {
-  std::string_view last, last_error;
+  std::string_view last;
+  std::string last_error;
+  bool continuing = false;  // the lines after an error line that are indented belong to it
   while (!text.empty()) {
     const auto newline = text.find('\n');
     std::string_view line = text.substr(0, newline);
     text.remove_prefix(newline == std::string_view::npos ? text.size() : newline + 1);
     const auto first = line.find_first_not_of(" \t\r\f\v");
     if (first == std::string_view::npos) continue;
+    const bool indented = first > 0;
     line = line.substr(first, line.find_last_not_of(" \t\r\f\v") - first + 1);
     last = line;
-    if (contains_error(line)) last_error = line;
+    if (contains_error(line) && !(continuing && indented)) {
+      last_error = line;
+      continuing = true;
+    } else if (continuing && indented && last_error.size() < 4096) {
+      last_error += (last_error.back() == ':' ? " " : "; ") + std::string(line);
+    } else {
+      continuing = false;
+    }
   }
-  return std::string(last_error.empty() ? last : last_error);
+  return last_error.empty() ? std::string(last) : last_error;
 }
 
 }  // namespace vertisim::app

@@ -73,8 +73,9 @@ struct ProcessResult {
   int signal = 0;      // the signal that ended it, else 0
   double wall_s = 0;   // from fork to reaping
   double time_limit_s = 0;  // the job's limit, for messages
-  // The last non-empty line of the log that contains "error" (case-insensitive), else the last
-  // non-empty line; only the last 256 KiB of the log are read. For failed_to_start: the reason.
+  // The last non-empty line of the log that contains "error" (case-insensitive), with the
+  // indented lines that follow it (an error's findings) joined by "; ", else the last non-empty
+  // line; only the last 256 KiB of the log are read. For failed_to_start: the reason.
   // Meant for messages like "run d080 failed: <line>".
   std::string last_error_line;
 

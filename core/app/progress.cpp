@@ -16,7 +16,7 @@ Progress::~Progress() {
   finish();
 }
 
-void Progress::update(std::size_t done) {
+void Progress::update(std::size_t done, const std::string& note) {
   if (!enabled_ || finished_) return;
   const auto now = std::chrono::steady_clock::now();
   if (done < total_ && now - last_draw_ < std::chrono::milliseconds(100))
@@ -26,8 +26,9 @@ void Progress::update(std::size_t done) {
       total_ == 0 ? 1.0 : static_cast<double>(done) / static_cast<double>(total_);
   const double elapsed = std::chrono::duration<double>(now - start_).count();
   const double eta = fraction > 0 ? elapsed * (1.0 - fraction) / fraction : 0.0;
-  std::fprintf(stderr, "\r%s %5.1f%% (%zu/%zu) %.1fs elapsed, ~%.1fs left ", label_.c_str(),
-               100.0 * fraction, done, total_, elapsed, eta);
+  std::fprintf(stderr, "\r%s %5.1f%% (%zu/%zu)%s%s %.1fs elapsed, ~%.1fs left ", label_.c_str(),
+               100.0 * fraction, done, total_, note.empty() ? "" : " ", note.c_str(), elapsed,
+               eta);
   std::fflush(stderr);
 }
 

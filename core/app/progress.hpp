@@ -16,7 +16,8 @@ class Progress {
   Progress& operator=(const Progress&) = delete;
 
   // Thread-compatible: call from one thread (e.g. a progress callback that is serialised).
-  void update(std::size_t done);
+  // `note` is drawn after the counts ("2 failed").
+  void update(std::size_t done, const std::string& note = {});
   void finish();
   bool enabled() const { return enabled_; }
 

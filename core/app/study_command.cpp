@@ -20,6 +20,7 @@
 #include <thread>
 
 #include "app/commands.hpp"
+#include "app/host_files.hpp"
 #include "app/process_pool.hpp"
 #include "app/progress.hpp"
 #include "app/scenario_run.hpp"
@@ -471,30 +472,6 @@ Cell opt_int(int v) {
   return v >= 0 ? Cell{static_cast<std::int64_t>(v)} : Cell{};
 }
 
-// This binary, which the planner processes re-run (plugin::running_executable). If it was
-// replaced on disk while running, Linux reports the old path with " (deleted)" appended.
-fs::path this_executable() {
-  fs::path exe = plugin::running_executable();
-  if (exe.empty())
-    throw std::runtime_error("cannot read /proc/self/exe to start planner processes");
-  return exe;
-}
-
-// The installed copy next to the executable's prefix first, then the source tree's.
-fs::path study_module(const std::string& name) {
-  const fs::path exe = this_executable();
-  for (const fs::path& p : {exe.parent_path() / ".." / "share" / "vertisim" / name,
-                            fs::path(VERTISIM_SOURCE_DIR) / "python" / name}) {
-    if (fs::exists(p)) return p.lexically_normal();
-  }
-  return {};
-}
-
-std::string python_interpreter() {
-  if (const char* env = std::getenv("VERTISIM_PYTHON")) return env;
-  return fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-}
-
 // body(i) for i in [0, n) on `threads` workers (0: every core); the first exception stops the
 // others from taking new work and is rethrown. Callers write results into slot i, so the order
 // of the results never depends on the threads.
@@ -600,7 +577,7 @@ Evaluation evaluate_distance(const StudySpec& s, const plugin::PluginCatalog& ca
 void run_study_modules(const std::vector<std::string>& names, const fs::path& study_dir) {
   std::vector<ProcessJob> jobs;
   for (const std::string& name : names) {
-    const fs::path module = study_module(name);
+    const fs::path module = python_module(name);
     if (module.empty()) throw std::runtime_error("the study module " + name + " is not installed");
     ProcessJob job;
     job.id = name;

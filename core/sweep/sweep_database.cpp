@@ -1,0 +1,377 @@
+#include "sweep/sweep_database.hpp"
+
+#include <sqlite3.h>
+
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+#include "config/content_hash.hpp"
+#include "vertisim/sdk/atomic_file.hpp"
+
+namespace vertisim::sweep {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kSchema = R"(
+CREATE TABLE IF NOT EXISTS sweep (key TEXT PRIMARY KEY, value TEXT);
+CREATE TABLE IF NOT EXISTS variants (variant TEXT PRIMARY KEY, position INTEGER, overrides TEXT);
+CREATE TABLE IF NOT EXISTS axes (axis TEXT PRIMARY KEY, position INTEGER, vals TEXT);
+CREATE TABLE IF NOT EXISTS cells (cell INTEGER PRIMARY KEY, label TEXT);
+CREATE TABLE IF NOT EXISTS cell_values (cell INTEGER, axis TEXT, value TEXT,
+  PRIMARY KEY (cell, axis));
+CREATE TABLE IF NOT EXISTS runs (run_id TEXT PRIMARY KEY, position INTEGER, variant TEXT,
+  cell INTEGER, seed INTEGER, status TEXT, error TEXT, wall_s REAL, plugins TEXT, shard INTEGER);
+CREATE TABLE IF NOT EXISTS metrics (run_id TEXT, metric TEXT, value REAL, unit TEXT,
+  PRIMARY KEY (run_id, metric));
+)";
+
+std::string json_string(const std::string& s) {
+  std::string out = "\"";
+  for (unsigned char c : s) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += static_cast<char>(c);
+    } else if (c < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      out += buf;
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out + '"';
+}
+
+std::string json_list(const std::vector<std::string>& items) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < items.size(); ++i) out += (i ? "," : "") + json_string(items[i]);
+  return out + "]";
+}
+
+// A prepared statement, finalized on scope exit.
+class Statement {
+ public:
+  Statement(sqlite3* db, const std::string& sql, const fs::path& file) : db_(db), file_(file) {
+    if (sqlite3_prepare_v2(db, sql.c_str(), -1, &stmt_, nullptr) != SQLITE_OK)
+      throw std::runtime_error(file.string() + ": " + sqlite3_errmsg(db) + " (in: " + sql + ")");
+  }
+  ~Statement() { sqlite3_finalize(stmt_); }
+  Statement(const Statement&) = delete;
+  Statement& operator=(const Statement&) = delete;
+
+  Statement& bind(int i, const std::string& v) {
+    sqlite3_bind_text(stmt_, i, v.c_str(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
+    return *this;
+  }
+  Statement& bind(int i, std::int64_t v) {
+    sqlite3_bind_int64(stmt_, i, v);
+    return *this;
+  }
+  Statement& bind(int i, double v) {
+    if (std::isfinite(v))
+      sqlite3_bind_double(stmt_, i, v);
+    else
+      sqlite3_bind_null(stmt_, i);
+    return *this;
+  }
+  Statement& bind_null(int i) {
+    sqlite3_bind_null(stmt_, i);
+    return *this;
+  }
+  // Runs to completion (a statement without rows).
+  void run() {
+    if (const int rc = sqlite3_step(stmt_); rc != SQLITE_DONE)
+      throw std::runtime_error(file_.string() + ": " + sqlite3_errmsg(db_));
+    sqlite3_reset(stmt_);
+    sqlite3_clear_bindings(stmt_);
+  }
+  // Steps to the next row; false at the end.
+  bool next() {
+    const int rc = sqlite3_step(stmt_);
+    if (rc == SQLITE_ROW) return true;
+    if (rc != SQLITE_DONE) throw std::runtime_error(file_.string() + ": " + sqlite3_errmsg(db_));
+    return false;
+  }
+  std::string text(int c) const {
+    const auto* p = sqlite3_column_text(stmt_, c);
+    return p ? reinterpret_cast<const char*>(p) : "";
+  }
+  bool is_null(int c) const { return sqlite3_column_type(stmt_, c) == SQLITE_NULL; }
+  std::int64_t integer(int c) const { return sqlite3_column_int64(stmt_, c); }
+  double real(int c) const { return sqlite3_column_double(stmt_, c); }
+
+ private:
+  sqlite3* db_;
+  sqlite3_stmt* stmt_ = nullptr;
+  const fs::path& file_;
+};
+
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + '"';
+}
+
+std::string number_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+}  // namespace
+
+std::string sweep_hash(const std::vector<SweepRun>& runs) {
+  config::ContentHash h;
+  h.add("vertisim sweep");
+  for (const SweepRun& r : runs) h.add(r.id);
+  return h.hex();
+}
+
+void SweepDatabase::exec(const std::string& sql) const {
+  char* message = nullptr;
+  if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &message) != SQLITE_OK) {
+    const std::string text = message ? message : sqlite3_errmsg(db_);
+    sqlite3_free(message);
+    throw std::runtime_error(file_.string() + ": " + text);
+  }
+}
+
+SweepDatabase::SweepDatabase(const fs::path& file, const SweepSpec& spec,
+                             const std::vector<SweepRun>& all_runs,
+                             const std::vector<SweepRun>& runs,
+                             const std::string& vertisim_version)
+    : file_(file) {
+  std::error_code ec;
+  if (file.has_parent_path()) fs::create_directories(file.parent_path(), ec);
+  if (sqlite3_open_v2(file.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) !=
+      SQLITE_OK) {
+    const std::string why = db_ ? sqlite3_errmsg(db_) : "out of memory";
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw std::runtime_error(file.string() + ": cannot open the sweep database: " + why);
+  }
+  try {
+    sqlite3_busy_timeout(db_, 10000);
+    exec("PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL;");
+    exec("BEGIN IMMEDIATE");
+    // A database of another kind (a run's study.sqlite, say) is refused before anything is
+    // written into it.
+    {
+      Statement tables(db_, "SELECT name FROM sqlite_master WHERE type='table'", file_);
+      bool any = false, sweep_table = false;
+      while (tables.next()) {
+        any = true;
+        sweep_table = sweep_table || tables.text(0) == "sweep";
+      }
+      if (any && !sweep_table)
+        throw std::runtime_error(file.string() +
+                                 ": not a sweep database (it has no 'sweep' table); give the "
+                                 "sweep an output folder of its own");
+    }
+    exec(kSchema);
+    const std::string hash = sweep_hash(all_runs);
+    {
+      Statement get(db_, "SELECT value FROM sweep WHERE key='sweep_hash'", file_);
+      if (get.next() && get.text(0) != hash) {
+        Statement name(db_, "SELECT value FROM sweep WHERE key='name'", file_);
+        const std::string other = name.next() ? name.text(0) : "?";
+        throw std::runtime_error(
+            file.string() + ": the database holds the runs of another expansion (sweep '" + other +
+            "', hash " + get.text(0) + "; this sweep's is " + hash +
+            "): the sweep file, its scenario or a plugin version changed; write to another "
+            "output folder (--set output=...) or remove the database to start over");
+      }
+    }
+    std::vector<std::string> variant_names;
+    for (const auto& v : spec.variants) variant_names.push_back(v.name);
+    const std::vector<std::pair<std::string, std::string>> facts{
+        {"name", spec.name},
+        {"sweep_file", spec.source_file.filename().string()},
+        {"scenario", spec.scenario_file.filename().string()},
+        {"baseline", spec.baseline},
+        {"replications", std::to_string(spec.replications)},
+        {"first_seed", std::to_string(spec.first_seed)},
+        {"metrics", json_list(spec.metrics)},
+        {"runs", std::to_string(all_runs.size())},
+        {"sweep_hash", hash},
+        {"vertisim_version", vertisim_version}};
+    Statement fact(db_, "INSERT OR REPLACE INTO sweep (key, value) VALUES (?, ?)", file_);
+    for (const auto& [k, v] : facts) fact.bind(1, k).bind(2, v).run();
+    Statement variant(db_, "INSERT OR REPLACE INTO variants VALUES (?, ?, ?)", file_);
+    for (std::size_t i = 0; i < spec.variants.size(); ++i) {
+      std::vector<std::string> texts;
+      for (const auto& a : spec.variants[i].assignments) texts.push_back(a.text);
+      variant.bind(1, spec.variants[i].name)
+          .bind(2, static_cast<std::int64_t>(i))
+          .bind(3, json_list(texts))
+          .run();
+    }
+    Statement axis(db_, "INSERT OR REPLACE INTO axes VALUES (?, ?, ?)", file_);
+    for (std::size_t i = 0; i < spec.axes.size(); ++i)
+      axis.bind(1, spec.axes[i].key_path)
+          .bind(2, static_cast<std::int64_t>(i))
+          .bind(3, json_list(spec.axes[i].values))
+          .run();
+    Statement cell(db_, "INSERT OR REPLACE INTO cells VALUES (?, ?)", file_);
+    Statement value(db_, "INSERT OR REPLACE INTO cell_values VALUES (?, ?, ?)", file_);
+    for (std::size_t c = 0; c < spec.cells(); ++c) {
+      cell.bind(1, static_cast<std::int64_t>(c)).bind(2, spec.cell_label(c)).run();
+      const auto levels = spec.levels(c);
+      for (std::size_t a = 0; a < spec.axes.size(); ++a)
+        value.bind(1, static_cast<std::int64_t>(c))
+            .bind(2, spec.axes[a].key_path)
+            .bind(3, spec.axes[a].labels[levels[a]])
+            .run();
+    }
+    Statement run(db_,
+                  "INSERT OR IGNORE INTO runs (run_id, position, variant, cell, seed, status, "
+                  "plugins) VALUES (?, ?, ?, ?, ?, 'pending', ?)",
+                  file_);
+    for (const SweepRun& r : runs)
+      run.bind(1, r.id)
+          .bind(2, static_cast<std::int64_t>(r.position))
+          .bind(3, spec.variants.at(r.variant).name)
+          .bind(4, static_cast<std::int64_t>(r.cell))
+          .bind(5, static_cast<std::int64_t>(r.seed))
+          .bind(6, json_list(r.plugins))
+          .run();
+    exec("COMMIT");
+  } catch (...) {
+    sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw;
+  }
+}
+
+SweepDatabase::~SweepDatabase() {
+  if (db_) sqlite3_close(db_);
+}
+
+std::set<std::string> SweepDatabase::completed() const {
+  std::set<std::string> out;
+  Statement s(db_, "SELECT run_id FROM runs WHERE status='ok'", file_);
+  while (s.next()) out.insert(s.text(0));
+  return out;
+}
+
+std::vector<std::pair<std::string, std::string>> SweepDatabase::failures() const {
+  std::vector<std::pair<std::string, std::string>> out;
+  Statement s(db_, "SELECT run_id, error FROM runs WHERE status='failed' ORDER BY position",
+              file_);
+  while (s.next()) out.emplace_back(s.text(0), s.text(1));
+  return out;
+}
+
+void SweepDatabase::record(const RunResult& r) {
+  exec("BEGIN IMMEDIATE");
+  try {
+    Statement update(db_,
+                     "UPDATE runs SET status=?, error=?, wall_s=?, shard=? WHERE run_id=?", file_);
+    update.bind(1, std::string(r.ok ? "ok" : "failed"));
+    if (r.ok)
+      update.bind_null(2);
+    else
+      update.bind(2, r.error);
+    update.bind(3, r.wall_s);
+    if (r.shard)
+      update.bind(4, static_cast<std::int64_t>(*r.shard));
+    else
+      update.bind_null(4);
+    update.bind(5, r.run_id).run();
+    if (sqlite3_changes(db_) != 1)
+      throw std::runtime_error(file_.string() + ": no run '" + r.run_id + "' to record");
+    Statement erase(db_, "DELETE FROM metrics WHERE run_id=?", file_);
+    erase.bind(1, r.run_id).run();
+    Statement insert(db_, "INSERT OR REPLACE INTO metrics VALUES (?, ?, ?, ?)", file_);
+    if (r.ok)
+      for (const MetricValue& m : r.metrics)
+        insert.bind(1, r.run_id).bind(2, m.name).bind(3, m.value).bind(4, m.unit).run();
+    exec("COMMIT");
+  } catch (...) {
+    sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+    throw;
+  }
+}
+
+std::size_t SweepDatabase::merge(const fs::path& shard) {
+  if (!fs::is_regular_file(shard))
+    throw std::runtime_error(shard.string() + ": no such shard database");
+  std::string hash;
+  {
+    Statement get(db_, "SELECT value FROM sweep WHERE key='sweep_hash'", file_);
+    if (get.next()) hash = get.text(0);
+  }
+  exec("ATTACH DATABASE " + json_string(shard.string()) + " AS shard");
+  std::size_t finished = 0;
+  try {
+    {
+      Statement other(db_, "SELECT value FROM shard.sweep WHERE key='sweep_hash'", shard);
+      const std::string theirs = other.next() ? other.text(0) : "";
+      if (theirs != hash)
+        throw std::runtime_error(
+            shard.string() + ": a shard of another expansion (hash '" + theirs + "', this sweep's " +
+            "is " + hash + "); it is not merged: collect it into its own sweep's folder");
+    }
+    exec("BEGIN IMMEDIATE");
+    // Finished runs of the shard replace this database's, except that an ok run stays ok.
+    exec(
+        "DELETE FROM metrics WHERE run_id IN (SELECT s.run_id FROM shard.runs s JOIN runs m "
+        "ON m.run_id = s.run_id WHERE s.status='ok' OR (s.status='failed' AND "
+        "m.status<>'ok'))");
+    exec(
+        "UPDATE runs SET (status, error, wall_s, shard) = (SELECT s.status, s.error, s.wall_s, "
+        "s.shard FROM shard.runs s WHERE s.run_id = runs.run_id) WHERE run_id IN (SELECT "
+        "s.run_id FROM shard.runs s WHERE s.status='ok' OR (s.status='failed' AND "
+        "runs.status<>'ok'))");
+    exec(
+        "INSERT OR REPLACE INTO metrics SELECT x.run_id, x.metric, x.value, x.unit FROM "
+        "shard.metrics x JOIN shard.runs s ON s.run_id = x.run_id WHERE s.status='ok'");
+    Statement count(db_, "SELECT count(*) FROM shard.runs WHERE status<>'pending'", shard);
+    if (count.next()) finished = static_cast<std::size_t>(count.integer(0));
+    exec("COMMIT");
+  } catch (...) {
+    sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+    sqlite3_exec(db_, "DETACH DATABASE shard", nullptr, nullptr, nullptr);
+    throw;
+  }
+  exec("DETACH DATABASE shard");
+  return finished;
+}
+
+void SweepDatabase::write_csv(const fs::path& file) const {
+  std::vector<std::string> axes;
+  {
+    Statement s(db_, "SELECT axis FROM axes ORDER BY position", file_);
+    while (s.next()) axes.push_back(s.text(0));
+  }
+  std::map<std::pair<std::int64_t, std::string>, std::string> values;
+  {
+    Statement s(db_, "SELECT cell, axis, value FROM cell_values", file_);
+    while (s.next()) values[{s.integer(0), s.text(1)}] = s.text(2);
+  }
+  sdk::AtomicFile out(file);
+  auto& o = out.stream();
+  o << "run_id,variant,cell";
+  for (const auto& a : axes) o << ',' << csv_field(a);
+  o << ",seed,status,metric,value,unit\n";
+  Statement s(db_,
+              "SELECT r.run_id, r.variant, r.cell, r.seed, r.status, m.metric, m.value, m.unit "
+              "FROM runs r LEFT JOIN metrics m ON m.run_id = r.run_id ORDER BY r.position, "
+              "m.metric",
+              file_);
+  while (s.next()) {
+    const std::int64_t cell = s.integer(2);
+    o << s.text(0) << ',' << csv_field(s.text(1)) << ',' << cell;
+    for (const auto& a : axes) o << ',' << csv_field(values[{cell, a}]);
+    o << ',' << s.integer(3) << ',' << s.text(4) << ',' << csv_field(s.text(5)) << ',';
+    if (!s.is_null(6)) o << number_text(s.real(6));
+    o << ',' << csv_field(s.text(7)) << '\n';
+  }
+  out.commit();
+}
+
+}  // namespace vertisim::sweep

@@ -32,10 +32,34 @@ Figures (file stem: content -- tables read):
                      day of cluster j -- cross
 
 Cluster c has the colour tab10[c mod 10] in every figure.
+
+Sweeps (docs/sweep.md) -- the figures of `vertisim sweep --report`:
+
+    /usr/bin/python3 python/vertisim_figures.py --sweep DB_OR_DIR OUT_DIR
+                     [--statistics FILE] [--formats png,svg]
+
+or ``vertisim_figures.draw_sweep(db_or_dir, out_dir, statistics=None)``. DB_OR_DIR is the
+sweep's sweep.sqlite or the folder that holds it (read only, through the documented schema:
+sweep, variants, axes, cells, cell_values, runs, metrics); the means and their 95 % intervals
+are not computed here but read from the report's statistics.csv (--statistics; default
+OUT_DIR/../statistics.csv, written by core/sweep/sweep_report.cpp before it runs this), whose
+metrics are the ones drawn, in its order. Two figures per metric M (characters other than
+letters, digits, '.', '_' and '-' in M as '_'), the same files, atomicity, determinism and
+error handling as the study's:
+
+  mean_M   mean ± 95 % CI per variant (one line each, error bars) across the first grid
+           axis, one panel per combination of the other axes; without a grid, a bar per
+           variant (grouped by cell)
+  seeds_M  the distribution over the seeds: one panel per cell, per variant a box and each
+           ok run's value as a point
+
+Variant v (in the order of the variants table) has the colour tab10[v mod 10].
 """
 
 import argparse
 import concurrent.futures
+import csv
+import json
 import math
 import multiprocessing
 import os
@@ -176,7 +200,11 @@ class Study:
 
 def save(fig, study, stem, formats):
     """Writes figures/STEM.EXT for each format atomically; returns the paths."""
-    out_dir = os.path.join(study.dir, "figures")
+    return save_to(fig, os.path.join(study.dir, "figures"), stem, formats)
+
+
+def save_to(fig, out_dir, stem, formats):
+    """Writes OUT_DIR/STEM.EXT for each format atomically; returns the paths."""
     os.makedirs(out_dir, exist_ok=True)
     written = []
     # The layout, once (savefig would run it again for every format), then no layout engine
@@ -720,9 +748,291 @@ def draw_all(study_dir, only=None, formats=FORMATS, log=None, jobs=None):
     return written
 
 
+# ----------------------------------------------------------------------------------------
+# Sweeps (docs/sweep.md): `--sweep DB_OR_DIR OUT_DIR`
+
+
+SWEEP_READS = {
+    "sweep": "key value",
+    "variants": "variant position",
+    "axes": "axis position vals",
+    "cells": "cell label",
+    "cell_values": "cell axis value",
+    "runs": "run_id position variant cell seed status",
+    "metrics": "run_id metric value unit",
+}
+STATISTICS_COLUMNS = ("variant", "cell", "cell_label", "metric", "unit", "n", "mean", "sd",
+                      "ci_low", "ci_high")
+VARIANT_COLORS = matplotlib.colormaps["tab10"].colors
+
+
+def sweep_stem(kind, metric):
+    """The file stem of a metric's figure (core/sweep/sweep_report.cpp, figure_stem, agrees)."""
+    keep = "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-"
+    return kind + "_" + "".join(c if c in keep else "_" for c in metric)
+
+
+def _float_or_nan(text):
+    try:
+        return float(text) if text != "" else math.nan
+    except ValueError:
+        return math.nan
+
+
+class Sweep:
+    """A sweep database (read only, through the schema of docs/sweep.md) and statistics.csv."""
+
+    def __init__(self, source, statistics):
+        source = os.fspath(source)
+        path = os.path.join(source, "sweep.sqlite") if os.path.isdir(source) else source
+        if not os.path.isfile(path):
+            raise FiguresError(f"no sweep database {path}")
+        self.path = path
+        try:
+            db = sqlite3.connect(pathlib.Path(path).resolve().as_uri() + "?mode=ro", uri=True)
+            try:
+                self._read(db)
+            finally:
+                db.close()
+        except sqlite3.Error as e:
+            raise FiguresError(f"{path}: not a readable sweep database ({e})") from None
+        self._read_statistics(os.fspath(statistics))
+
+    def _read(self, db):
+        tables = {r[0] for r in db.execute("SELECT name FROM sqlite_master WHERE type = 'table'")}
+        for table, columns in SWEEP_READS.items():
+            if table not in tables:
+                raise FiguresError(f"{self.path}: not a sweep database: no table {table}")
+            have = {r[1] for r in db.execute(f'PRAGMA table_info("{table}")')}
+            lacking = [c for c in columns.split() if c not in have]
+            if lacking:
+                raise FiguresError(f"{self.path}: table {table} has no column "
+                                   f"{', '.join(lacking)}")
+        self.keys = dict(db.execute("SELECT key, value FROM sweep"))
+        self.variants = [r[0] for r in db.execute(
+            "SELECT variant FROM variants ORDER BY position, variant")]
+        self.axes = []  # (axis, [values as text, in the file's order])
+        for axis, vals in db.execute("SELECT axis, vals FROM axes ORDER BY position, axis"):
+            try:
+                values = json.loads(vals) if vals else []
+            except ValueError:
+                values = []
+            self.axes.append((axis, [v if isinstance(v, str) else json.dumps(v) for v in values]))
+        self.labels = dict(db.execute("SELECT cell, label FROM cells ORDER BY cell"))
+        self.cells = sorted(self.labels)
+        self.cell_values = {}
+        for cell, axis, value in db.execute(
+                "SELECT cell, axis, value FROM cell_values ORDER BY cell, axis"):
+            self.cell_values.setdefault(cell, {})[axis] = value
+        # (variant, cell, metric) -> [(seed, value)] over the ok runs, by seed
+        self.values = {}
+        for variant, cell, seed, metric, value in db.execute(
+                "SELECT r.variant, r.cell, r.seed, m.metric, m.value FROM runs r "
+                "JOIN metrics m ON m.run_id = r.run_id "
+                "WHERE r.status = 'ok' AND m.value IS NOT NULL "
+                "ORDER BY r.variant, r.cell, r.seed, m.metric"):
+            self.values.setdefault((variant, cell, metric), []).append((seed, value))
+
+    def _read_statistics(self, path):
+        if not os.path.isfile(path):
+            raise FiguresError(f"no statistics file {path} (write_sweep_report writes it first)")
+        with open(path, newline="", encoding="utf-8") as f:
+            rows = list(csv.reader(f))
+        if not rows or tuple(rows[0]) != STATISTICS_COLUMNS:
+            raise FiguresError(f"{path}: not a sweep statistics file (header "
+                               f"{','.join(STATISTICS_COLUMNS)})")
+        self.metrics, self.units, self.stats = [], {}, {}
+        for row in rows[1:]:
+            if len(row) != len(STATISTICS_COLUMNS):
+                continue
+            r = dict(zip(STATISTICS_COLUMNS, row))
+            if r["metric"] not in self.units:
+                self.metrics.append(r["metric"])
+                self.units[r["metric"]] = r["unit"]
+            self.stats[(r["variant"], int(r["cell"]), r["metric"])] = (
+                _float_or_nan(r["mean"]), _float_or_nan(r["ci_low"]), _float_or_nan(r["ci_high"]))
+
+    def ylabel(self, metric):
+        unit = self.units.get(metric, "")
+        return metric if unit in ("", "1") else f"{metric} [{unit}]"
+
+
+def _wrap_label(text, width=30):
+    """A cell label ("a.b.c=1, d=2") on lines: one per axis, a long key path broken after
+    its last '.'."""
+    lines = []
+    for part in text.split(", "):
+        key = part.split("=", 1)[0]
+        if len(part) > width and "." in key:
+            cut = key.rindex(".") + 1
+            lines += [part[:cut], part[cut:]]
+        else:
+            lines.append(part)
+    return "\n".join(lines)
+
+
+def _variant_color(i):
+    return VARIANT_COLORS[i % len(VARIANT_COLORS)]
+
+
+def _errors(points):
+    """(means, lower and upper error bar lengths) of [(mean, low, high)], 0 without interval."""
+    means = np.array([p[0] for p in points], dtype=float)
+    low = np.array([p[0] - p[1] if not math.isnan(p[1]) else 0.0 for p in points], dtype=float)
+    high = np.array([p[2] - p[0] if not math.isnan(p[2]) else 0.0 for p in points], dtype=float)
+    return means, np.vstack([low, high])
+
+
+def fig_sweep_mean(sw, metric):
+    """Mean ± 95 % CI per variant across the first grid axis (one panel per combination of the
+    other axes); without a grid, a bar per variant (grouped by cell)."""
+    axis_names = [a for a, _ in sw.axes]
+    grid = bool(axis_names) and all(axis_names[0] in sw.cell_values.get(c, {}) for c in sw.cells)
+    if not grid:
+        fig, ax = plt.subplots(figsize=(max(4.0, 1.2 + 0.9 * len(sw.variants) * len(sw.cells)),
+                                        3.6), layout="constrained")
+        width = 0.8 / max(1, len(sw.variants))
+        for i, variant in enumerate(sw.variants):
+            pts = [sw.stats.get((variant, c, metric), (math.nan,) * 3) for c in sw.cells]
+            means, err = _errors(pts)
+            xs = np.arange(len(sw.cells)) + (i - (len(sw.variants) - 1) / 2) * width
+            ax.bar(xs, np.nan_to_num(means), width * 0.9, color=_variant_color(i), label=variant,
+                   yerr=err, capsize=4, error_kw={"linewidth": 1})
+        if len(sw.cells) == 1:  # a bar per variant, named on the axis
+            ax.set_xticks([(i - (len(sw.variants) - 1) / 2) * width
+                           for i in range(len(sw.variants))])
+            ax.set_xticklabels(sw.variants)
+            ax.set_xlabel(sw.labels[sw.cells[0]])
+        else:
+            ax.set_xticks(range(len(sw.cells)))
+            ax.set_xticklabels([sw.labels[c] for c in sw.cells])
+            ax.legend()
+        ax.set_ylabel(sw.ylabel(metric))
+        ax.set_title(f"{metric}: mean ± 95 % CI over the seeds")
+        return fig
+    first, rest = axis_names[0], axis_names[1:]
+    groups = {}  # the other axes' values -> cells, in cell order
+    for c in sw.cells:
+        key = tuple(sw.cell_values[c].get(a, "") for a in rest)
+        groups.setdefault(key, []).append(c)
+    xs_text = [sw.cell_values[c][first] for c in sw.cells]
+    numeric = all(not math.isnan(_float_or_nan(x)) for x in xs_text)
+    order = list(dict.fromkeys(sw.axes[0][1] + xs_text))  # categorical: the file's order
+    position = (lambda t: float(t)) if numeric else (lambda t: float(order.index(t)))
+    ux = sorted({position(x) for x in xs_text})
+    spacing = min((b - a for a, b in zip(ux, ux[1:])), default=1.0)
+    n = len(groups)
+    ncols = min(3, n)
+    nrows = math.ceil(n / ncols)
+    fig, axes = plt.subplots(nrows, ncols, figsize=(max(6.0, 4.2 * ncols), 3.6 * nrows),
+                             squeeze=False, sharey=True, layout="constrained")
+    xlabel = first
+    if len(xlabel) > 40 and "." in xlabel:  # a long key path on two lines
+        cut = xlabel.rindex(".") + 1
+        xlabel = xlabel[:cut] + "\n" + xlabel[cut:]
+    for idx, (key, cells) in enumerate(groups.items()):
+        ax = axes[idx // ncols][idx % ncols]
+        for i, variant in enumerate(sw.variants):
+            pts = sorted((position(sw.cell_values[c][first]),
+                          sw.stats.get((variant, c, metric), (math.nan,) * 3)) for c in cells)
+            keep = [(x, p) for x, p in pts if not math.isnan(p[0])]
+            if not keep:
+                continue
+            means, err = _errors([p for _, p in keep])
+            dodge = (i - (len(sw.variants) - 1) / 2) * 0.04 * spacing
+            ax.errorbar([x + dodge for x, _ in keep], means, yerr=err, color=_variant_color(i),
+                        marker="o", markersize=4, capsize=3, linewidth=1.2, label=variant)
+        if not numeric:
+            ax.set_xticks(range(len(order)))
+            ax.set_xticklabels(order)
+        ax.set_xlabel(xlabel)
+        if idx % ncols == 0:
+            ax.set_ylabel(sw.ylabel(metric))
+        if rest:
+            ax.set_title(_wrap_label(", ".join(f"{a}={v}" for a, v in zip(rest, key))),
+                         fontsize=8)
+        if idx == 0:
+            ax.legend()
+    for idx in range(n, nrows * ncols):
+        axes[idx // ncols][idx % ncols].set_visible(False)
+    fig.suptitle(f"{metric}: mean ± 95 % CI over the seeds")
+    return fig
+
+
+def fig_sweep_seeds(sw, metric):
+    """The distribution over the seeds per variant: one panel per cell, a box and the seeds'
+    values as points per variant."""
+    n = len(sw.cells)
+    ncols = min(3, n)
+    nrows = math.ceil(n / ncols)
+    width = max(3.2, 0.9 + 0.7 * len(sw.variants))
+    fig, axes = plt.subplots(nrows, ncols, figsize=(width * ncols, 3.2 * nrows), squeeze=False,
+                             sharey=True, layout="constrained")
+    for idx, c in enumerate(sw.cells):
+        ax = axes[idx // ncols][idx % ncols]
+        any_values = False
+        for i, variant in enumerate(sw.variants):
+            values = [v for _, v in sw.values.get((variant, c, metric), [])]
+            if not values:
+                continue
+            any_values = True
+            ax.boxplot([values], positions=[i], widths=0.5, showfliers=False,
+                       medianprops={"color": _variant_color(i), "linewidth": 1.5},
+                       boxprops={"color": "0.4"}, whiskerprops={"color": "0.4"},
+                       capprops={"color": "0.4"})
+            k = len(values)
+            offsets = np.linspace(-0.15, 0.15, k) if k > 1 else np.zeros(1)
+            ax.scatter(i + offsets, values, s=12, color=_variant_color(i), zorder=3,
+                       edgecolors="none")
+        ax.set_xticks(range(len(sw.variants)))
+        ax.set_xticklabels(sw.variants, rotation=20 if len(sw.variants) > 3 else 0)
+        ax.set_xlim(-0.6, len(sw.variants) - 0.4)
+        ax.set_title(_wrap_label(sw.labels[c]), fontsize=8)
+        if idx % ncols == 0:
+            ax.set_ylabel(sw.ylabel(metric))
+        if not any_values:
+            no_data(ax, clear_y=False)
+    for idx in range(n, nrows * ncols):
+        axes[idx // ncols][idx % ncols].set_visible(False)
+    fig.suptitle(f"{metric}: over the seeds (ok runs)")
+    return fig
+
+
+SWEEP_FIGURES = {"mean": fig_sweep_mean, "seeds": fig_sweep_seeds}
+
+
+def draw_sweep(source, out_dir, statistics=None, formats=FORMATS, log=None):
+    """Draws the sweep figures of every metric in statistics.csv into OUT_DIR.
+
+    source: the sweep database or the folder holding sweep.sqlite; statistics: the report's
+    statistics.csv (default OUT_DIR/../statistics.csv). Returns the paths written; raises
+    FiguresError on a bad database, statistics file or format."""
+    bad = [f for f in formats if f not in SAVE_METADATA]
+    if bad or not formats:
+        raise FiguresError(f"unknown format {', '.join(bad) or '(none)'} (known: png, svg)")
+    out_dir = os.fspath(out_dir)
+    if statistics is None:
+        statistics = os.path.join(os.path.dirname(os.path.abspath(out_dir)), "statistics.csv")
+    sw = Sweep(source, statistics)
+    written = []
+    for metric in sw.metrics:
+        for kind, draw in SWEEP_FIGURES.items():
+            with plt.rc_context(STYLE):
+                paths = save_to(draw(sw, metric), out_dir, sweep_stem(kind, metric), formats)
+            written.extend(paths)
+            for path in paths if log else ():
+                log(path)
+    return written
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(prog="vertisim_figures", description=__doc__.split("\n")[0])
-    parser.add_argument("study_dir", metavar="STUDY_DIR")
+    parser.add_argument("study_dir", metavar="STUDY_DIR", nargs="?")
+    parser.add_argument("--sweep", nargs=2, metavar=("DB_OR_DIR", "OUT_DIR"),
+                        help="draw a sweep's figures instead (see the module's docstring)")
+    parser.add_argument("--statistics", metavar="FILE",
+                        help="with --sweep: the report's statistics.csv "
+                             "(default OUT_DIR/../statistics.csv)")
     parser.add_argument("--only", nargs="+", action="extend", metavar="NAME",
                         help=f"figures to draw (default all): {', '.join(FIGURES)}")
     parser.add_argument("--formats", default=",".join(FORMATS),
@@ -732,7 +1042,15 @@ def main(argv=None):
     args = parser.parse_args(argv)
     only = [n for item in (args.only or []) for n in item.split(",") if n]
     formats = [f.strip().lower() for f in args.formats.split(",") if f.strip()]
+    if (args.sweep is None) == (args.study_dir is None):
+        parser.error("give either STUDY_DIR or --sweep DB_OR_DIR OUT_DIR")
     try:
+        if args.sweep is not None:
+            if only:
+                parser.error("--only is for a study's figures")
+            draw_sweep(args.sweep[0], args.sweep[1], statistics=args.statistics,
+                       formats=formats, log=print)
+            return 0
         draw_all(args.study_dir, only=only or None, formats=formats, log=print, jobs=args.jobs)
     except FiguresError as e:
         print(f"vertisim_figures: error: {e}", file=sys.stderr)

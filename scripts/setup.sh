@@ -14,6 +14,9 @@ packages=(
   libsqlite3-dev sqlite3
   libeccodes-dev
   python3-matplotlib python3-numpy
+  # The Slurm backend of `vertisim sweep` and its integration test (tests/sweep/slurm_cluster.sh
+  # brings up a single-node cluster with its own config, munge key and daemons under a folder).
+  slurmctld slurmd slurm-client munge iproute2
 )
 
 missing=()
@@ -33,4 +36,16 @@ if [ "$(id -u)" -ne 0 ]; then
 fi
 export DEBIAN_FRONTEND=noninteractive
 apt-get update -qq
+# Installing munge/slurmd/slurmctld must not start the machine's own daemons (on a machine with
+# no init they would run with /etc's config, outside any test's control): unless the machine
+# already has a policy, forbid service starts (policy-rc.d exit 101) for the install only.
+policy=/usr/sbin/policy-rc.d
+own_policy=0
+if [ ! -e "$policy" ]; then
+  printf '#!/bin/sh\n# scripts/setup.sh: no service starts during the install\nexit 101\n' >"$policy"
+  chmod 755 "$policy"
+  # shellcheck disable=SC2034  # read by the EXIT trap
+  own_policy=1
+fi
+trap 'if ((own_policy)); then rm -f "$policy"; fi' EXIT
 apt-get install -y -qq --no-install-recommends "${missing[@]}"

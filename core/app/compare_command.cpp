@@ -5,12 +5,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <map>
 #include <optional>
 
 #include "app/commands.hpp"
 #include "app/scenario_run.hpp"
+#include "sweep/replication_statistics.hpp"
 #include "vertisim/sdk/atomic_file.hpp"
 
 namespace vertisim::app {
@@ -181,6 +183,252 @@ Variant parse_variant(const std::string& text) {
   return v;
 }
 
+namespace {
+
+// One run of a variant's scenario: its metrics by name (plan.solve_s added when it had a plan),
+// the names of the policy's own metrics() appended to `plugin_metrics` in order of first
+// appearance. Throws what the run throws.
+std::map<std::string, sdk::Metric> run_variant(const plugin::PluginCatalog& catalog,
+                                               const config::Scenario& scenario,
+                                               const RunOptions& run,
+                                               std::vector<std::string>& plugin_metrics) {
+  ScenarioPlugins plugins = load_plugins(catalog, scenario);
+  const RunReport report = run_scenario(scenario, plugins, run);
+  std::map<std::string, sdk::Metric> m;
+  for (const sdk::Metric& metric : report.summary.metrics) m[metric.name] = metric;
+  if (report.plan) m["plan.solve_s"] = {"plan.solve_s", report.plan->plan.solve_s, "s"};
+  // The policy's metrics() are in the summary too; asked again for their names alone.
+  for (const sdk::Metric& metric :
+       plugins.dispatch.call("metrics", [](const sdk::DispatchPolicy& d) { return d.metrics(); }))
+    if (std::find(plugin_metrics.begin(), plugin_metrics.end(), metric.name) ==
+        plugin_metrics.end())
+      plugin_metrics.push_back(metric.name);
+  return m;
+}
+
+// The rows of the table: the metrics of kRows, then the plugins' own metrics, each when any
+// run has it.
+struct TableRow {
+  std::string metric, label;
+};
+
+std::vector<TableRow> table_rows(const std::vector<const std::map<std::string, sdk::Metric>*>& runs,
+                                 const std::vector<std::string>& plugin_metrics) {
+  std::vector<TableRow> rows;
+  auto reported = [&](const std::string& metric) {
+    for (const auto* m : runs)
+      if (m->count(metric)) return true;
+    return false;
+  };
+  for (const Row& r : kRows)
+    if (reported(r.metric)) rows.push_back({r.metric, r.label});
+  for (const std::string& name : plugin_metrics) {
+    const bool listed = std::any_of(std::begin(kRows), std::end(kRows),
+                                    [&](const Row& r) { return name == r.metric; });
+    if (!listed && reported(name)) rows.push_back({name, name});
+  }
+  return rows;
+}
+
+// Prints the lines of a table, the first column left-aligned, the others right-aligned.
+void print_table(const std::vector<std::vector<std::string>>& table) {
+  std::vector<std::size_t> width(table.front().size(), 0);
+  auto columns = [](const std::string& s) {  // UTF-8 code points, for '±'
+    std::size_t n = 0;
+    for (unsigned char c : s) n += (c & 0xC0) != 0x80;
+    return n;
+  };
+  for (const auto& line : table)
+    for (std::size_t c = 0; c < line.size(); ++c) width[c] = std::max(width[c], columns(line[c]));
+  for (const auto& line : table) {
+    std::printf("  %s%*s", line[0].c_str(), static_cast<int>(width[0] - columns(line[0])), "");
+    for (std::size_t c = 1; c < line.size(); ++c)
+      std::printf("  %*s%s", static_cast<int>(width[c] - columns(line[c])), "", line[c].c_str());
+    std::printf("\n");
+  }
+}
+
+// `compare --replications R` with R > 1: every variant on the seeds first .. first + R − 1.
+// `scenarios[i][k]` is variant i's scenario with seed first + k, loaded before any run;
+// `failed[i]` a failure of variant i before its runs (its plugins could not be created).
+int compare_replicated(const plugin::PluginCatalog& catalog, const config::Scenario& base,
+                       const CompareOptions& options, const std::vector<Variant>& variants,
+                       std::size_t baseline, std::uint64_t first_seed,
+                       const std::vector<std::vector<config::Scenario>>& scenarios,
+                       const std::vector<std::optional<std::string>>& failed) {
+  const std::size_t replications = options.replications;
+  // [variant][seed index]: the metrics of an ok run, or the reason it failed.
+  std::vector<std::vector<std::map<std::string, sdk::Metric>>> results(
+      variants.size(), std::vector<std::map<std::string, sdk::Metric>>(replications));
+  std::vector<std::vector<std::optional<std::string>>> errors(
+      variants.size(), std::vector<std::optional<std::string>>(replications));
+  std::vector<std::string> plugin_metrics;
+  for (std::size_t i = 0; i < variants.size(); ++i)
+    for (std::size_t k = 0; k < replications; ++k) {
+      const std::uint64_t seed = first_seed + k;
+      if (failed[i]) {
+        errors[i][k] = failed[i];
+        continue;
+      }
+      const config::Scenario& s = scenarios[i][k];
+      spdlog::info("variant {}, seed {}: {}", variants[i].name, seed, s.dispatch.name);
+      try {
+        RunOptions run;
+        run.write_outputs = options.variant_outputs;
+        run.output_dir =
+            s.output_dir / "compare" / variants[i].name / ("seed-" + std::to_string(seed));
+        results[i][k] = run_variant(catalog, s, run, plugin_metrics);
+      } catch (const std::exception& e) {
+        errors[i][k] = one_line(e.what());
+        spdlog::error("variant {}, seed {} failed: {}", variants[i].name, seed, *errors[i][k]);
+      }
+    }
+
+  std::vector<const std::map<std::string, sdk::Metric>*> all;
+  for (std::size_t i = 0; i < variants.size(); ++i)
+    for (std::size_t k = 0; k < replications; ++k)
+      if (!errors[i][k]) all.push_back(&results[i][k]);
+  const std::vector<TableRow> rows = table_rows(all, plugin_metrics);
+  auto value = [&](std::size_t i, std::size_t k,
+                   const std::string& metric) -> std::optional<double> {
+    if (errors[i][k]) return std::nullopt;
+    const auto it = results[i][k].find(metric);
+    return it == results[i][k].end() ? std::nullopt : std::optional(it->second.value);
+  };
+  auto unit_of = [&](const std::string& metric) {
+    std::string unit;
+    for (const auto* m : all)
+      if (auto it = m->find(metric); it != m->end()) unit = it->second.unit;
+    return unit;
+  };
+  // Per row and variant: the summary over its ok runs and the paired difference to the baseline.
+  struct Cell {
+    sweep::Summary summary;
+    sweep::PairedDifference difference;
+  };
+  std::vector<std::vector<Cell>> cells(rows.size(), std::vector<Cell>(variants.size()));
+  for (std::size_t r = 0; r < rows.size(); ++r)
+    for (std::size_t i = 0; i < variants.size(); ++i) {
+      std::vector<double> values, a, b;
+      for (std::size_t k = 0; k < replications; ++k) {
+        const auto x = value(i, k, rows[r].metric);
+        if (x) values.push_back(*x);
+        const auto y = value(baseline, k, rows[r].metric);
+        if (x && y) a.push_back(*x), b.push_back(*y);
+      }
+      cells[r][i] = {sweep::summarise(values), sweep::paired_difference(a, b)};
+    }
+  std::vector<std::size_t> failures(variants.size(), 0);
+  std::size_t failed_runs = 0;
+  for (std::size_t i = 0; i < variants.size(); ++i)
+    for (std::size_t k = 0; k < replications; ++k)
+      if (errors[i][k]) ++failures[i], ++failed_runs;
+
+  // The table: one row per metric, one column per variant; then the differences.
+  std::vector<std::vector<std::string>> table;
+  std::vector<std::string> header{""};
+  for (const Variant& v : variants) header.push_back(v.name);
+  table.push_back(header);
+  if (failed_runs > 0) {
+    std::vector<std::string> line{"status"};
+    for (std::size_t f : failures)
+      line.push_back(
+          f == 0 ? "ok" : std::to_string(f) + " of " + std::to_string(replications) + " failed");
+    table.push_back(line);
+  }
+  std::vector<std::string> n_line{"n (ok runs)"};
+  for (std::size_t f : failures) n_line.push_back(std::to_string(replications - f));
+  table.push_back(n_line);
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    std::vector<std::string> line{rows[r].label};
+    const std::string unit = unit_of(rows[r].metric);
+    for (std::size_t i = 0; i < variants.size(); ++i)
+      line.push_back(sweep::format_interval(cells[r][i].summary, unit));
+    table.push_back(line);
+  }
+  std::printf(
+      "%s: %zu variants, seeds %llu..%llu (%zu replications, the same for every "
+      "variant), mean ± 95 %% CI\n",
+      base.name.c_str(), variants.size(), static_cast<unsigned long long>(first_seed),
+      static_cast<unsigned long long>(first_seed + replications - 1), replications);
+  print_table(table);
+  if (variants.size() > 1) {
+    std::vector<std::vector<std::string>> diff;
+    std::vector<std::string> head{"difference vs " + variants[baseline].name};
+    for (std::size_t i = 0; i < variants.size(); ++i)
+      if (i != baseline) head.push_back(variants[i].name);
+    diff.push_back(head);
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      std::vector<std::string> line{rows[r].label};
+      const std::string unit = unit_of(rows[r].metric);
+      for (std::size_t i = 0; i < variants.size(); ++i) {
+        if (i == baseline) continue;
+        const sweep::PairedDifference& d = cells[r][i].difference;
+        line.push_back(sweep::format_interval(d.difference, unit) +
+                       (d.excludes_zero ? " *" : "  "));
+      }
+      diff.push_back(line);
+    }
+    std::printf(
+        "paired differences (variant - %s over the seeds both ran; * the 95 %% interval "
+        "excludes zero):\n",
+        variants[baseline].name.c_str());
+    print_table(diff);
+  }
+  for (std::size_t i = 0; i < variants.size(); ++i)
+    for (std::size_t k = 0; k < replications; ++k)
+      if (errors[i][k])
+        std::printf("  %s seed %llu failed: %s\n", variants[i].name.c_str(),
+                    static_cast<unsigned long long>(first_seed + k), errors[i][k]->c_str());
+
+  // The CSV, tidy: one row per metric and variant.
+  const fs::path csv = options.output.empty() ? base.output_dir / "compare.csv" : options.output;
+  std::error_code ec;
+  if (csv.has_parent_path()) fs::create_directories(csv.parent_path(), ec);
+  sdk::AtomicFile out(csv);
+  std::ostream& o = out.stream();
+  o.precision(17);
+  o << "metric,unit,variant,n,mean,sd,ci_low,ci_high,diff_mean,diff_low,diff_high,"
+       "diff_excludes_zero\n";
+  for (std::size_t r = 0; r < rows.size(); ++r)
+    for (std::size_t i = 0; i < variants.size(); ++i) {
+      const sweep::Summary& s = cells[r][i].summary;
+      o << rows[r].metric << ',' << unit_of(rows[r].metric) << ',' << variants[i].name << ',' << s.n
+        << ',';
+      if (s.n > 0) o << s.mean;
+      o << ',';
+      if (s.n > 1) o << s.sd;
+      o << ',';
+      if (s.has_interval) o << s.low;
+      o << ',';
+      if (s.has_interval) o << s.high;
+      const sweep::Summary& d = cells[r][i].difference.difference;
+      o << ',';
+      if (i != baseline && d.n > 0) o << d.mean;
+      o << ',';
+      if (i != baseline && d.has_interval) o << d.low;
+      o << ',';
+      if (i != baseline && d.has_interval) o << d.high;
+      o << ',';
+      if (i != baseline) o << (cells[r][i].difference.excludes_zero ? 1 : 0);
+      o << '\n';
+    }
+  out.commit();
+  std::printf("table in %s\n", csv.string().c_str());
+  if (failed_runs == 0) return 0;
+  std::string names;
+  for (std::size_t i = 0; i < variants.size(); ++i)
+    if (failures[i] > 0)
+      names +=
+          (names.empty() ? "" : ", ") + variants[i].name + " (" + std::to_string(failures[i]) + ")";
+  std::fflush(stdout);
+  std::fprintf(stderr, "vertisim: error: %zu of %zu runs failed: %s\n", failed_runs,
+               variants.size() * replications, names.c_str());
+  return 1;
+}
+
+}  // namespace
+
 int compare_command(const GlobalOptions& global, const ScenarioOptions& scenario_options,
                     const CompareOptions& options) {
   const config::Scenario base = load(scenario_options);
@@ -191,6 +439,21 @@ int compare_command(const GlobalOptions& global, const ScenarioOptions& scenario
       if (variants[i].name == variants[j].name)
         throw sdk::ParamError({"--variant", 0, 0}, "",
                               "two variants are named '" + variants[i].name + "'");
+  if (options.replications < 1)
+    throw sdk::ParamError({"--replications", 0, 0}, "", "at least 1 replication");
+  std::size_t baseline = 0;
+  if (!options.baseline.empty()) {
+    const auto it = std::find_if(variants.begin(), variants.end(),
+                                 [&](const Variant& v) { return v.name == options.baseline; });
+    if (it == variants.end()) {
+      std::string names;
+      for (const Variant& v : variants) names += (names.empty() ? "" : ", ") + v.name;
+      throw sdk::ParamError({"--baseline", 0, 0}, "",
+                            "no variant is named '" + options.baseline + "'",
+                            "the variants are " + names);
+    }
+    baseline = static_cast<std::size_t>(it - variants.begin());
+  }
 
   // Every variant is loaded (and its plugins configured) before the first runs, so a typo in
   // the last one does not cost the runs of the others: bad input stops here (exit 2). Any other
@@ -214,50 +477,44 @@ int compare_command(const GlobalOptions& global, const ScenarioOptions& scenario
     }
   }
 
+  if (options.replications > 1) {
+    // Each variant's scenario for every seed, loaded before the first run too; the seed of
+    // a run is the last override (it wins over a variant's own seed=...).
+    const std::uint64_t first_seed = scenario_options.seed.value_or(base.seed);
+    std::vector<std::vector<config::Scenario>> by_seed(variants.size());
+    for (std::size_t i = 0; i < variants.size(); ++i)
+      for (std::size_t k = 0; k < options.replications; ++k) {
+        ScenarioOptions seeded = scenario_options;
+        seeded.seed = first_seed + k;
+        try {
+          by_seed[i].push_back(load_variant(seeded, base, variants[i]));
+        } catch (const sdk::ParamError& e) {
+          throw name_variant(e, variants[i]);
+        }
+      }
+    return compare_replicated(catalog, base, options, variants, baseline, first_seed, by_seed,
+                              failed);
+  }
+
   std::vector<std::map<std::string, sdk::Metric>> results(variants.size());
   std::vector<std::string> plugin_metrics;  // names, in order of first appearance
   for (std::size_t i = 0; i < variants.size(); ++i) {
     if (failed[i]) continue;
     spdlog::info("variant {}: {}", variants[i].name, scenarios[i].dispatch.name);
     try {
-      ScenarioPlugins plugins = load_plugins(catalog, scenarios[i]);
       RunOptions run;
       run.write_outputs = options.variant_outputs;
       run.output_dir = scenarios[i].output_dir / "compare" / variants[i].name;
-      const RunReport report = run_scenario(scenarios[i], plugins, run);
-      std::map<std::string, sdk::Metric> m;
-      for (const sdk::Metric& metric : report.summary.metrics) m[metric.name] = metric;
-      if (report.plan) m["plan.solve_s"] = {"plan.solve_s", report.plan->plan.solve_s, "s"};
-      // The policy's metrics() are in the summary too; asked again for their names alone.
-      for (const sdk::Metric& metric : plugins.dispatch.call(
-               "metrics", [](const sdk::DispatchPolicy& d) { return d.metrics(); }))
-        if (std::find(plugin_metrics.begin(), plugin_metrics.end(), metric.name) ==
-            plugin_metrics.end())
-          plugin_metrics.push_back(metric.name);
-      results[i] = std::move(m);
+      results[i] = run_variant(catalog, scenarios[i], run, plugin_metrics);
     } catch (const std::exception& e) {
       failed[i] = one_line(e.what());
       spdlog::error("variant {} failed: {}", variants[i].name, *failed[i]);
     }
   }
 
-  // The rows: the metrics of kRows, then the plugins' own metrics, each when any variant has it.
-  struct TableRow {
-    std::string metric, label;
-  };
-  std::vector<TableRow> rows;
-  auto reported = [&](const std::string& metric) {
-    for (const auto& m : results)
-      if (m.count(metric)) return true;
-    return false;
-  };
-  for (const Row& r : kRows)
-    if (reported(r.metric)) rows.push_back({r.metric, r.label});
-  for (const std::string& name : plugin_metrics) {
-    const bool listed = std::any_of(std::begin(kRows), std::end(kRows),
-                                    [&](const Row& r) { return name == r.metric; });
-    if (!listed && reported(name)) rows.push_back({name, name});
-  }
+  std::vector<const std::map<std::string, sdk::Metric>*> ran;
+  for (const auto& m : results) ran.push_back(&m);
+  const std::vector<TableRow> rows = table_rows(ran, plugin_metrics);
   const bool any_failed =
       std::any_of(failed.begin(), failed.end(), [](const auto& f) { return f.has_value(); });
 

@@ -181,11 +181,16 @@ int main(int argc, char** argv) {
       "not set that slot's params itself, the params are reset to the new plugin's defaults "
       "(params keys the variant does set apply on top of them). Bad input in any variant stops "
       "compare before the first run (exit 2); a variant whose run fails is marked failed, with its "
-      "reason, in the table and the CSV, the others still run, and compare exits 1.");
+      "reason, in the table and the CSV, the others still run, and compare exits 1. With "
+      "--replications R every variant runs on the same R seeds (common random numbers): the "
+      "table shows mean ± 95 % CI over each variant's ok runs and the paired differences "
+      "against --baseline (* where the interval excludes zero), the CSV one row per metric and "
+      "variant.");
 
   CLI::App* sweep = cli.add_subcommand(
-      "sweep", "Variants x grid x replications of a scenario: one process per run, a results "
-               "database, statistics and a report; locally or on Slurm");
+      "sweep",
+      "Variants x grid x replications of a scenario: one process per run, a results "
+      "database, statistics and a report; locally or on Slurm");
   SweepOptions sweep_options;
   sweep->add_option("sweep", sweep_options.file, "Sweep YAML file (docs/sweep.md)")->required();
   sweep->add_option("--set", sweep_options.overrides,

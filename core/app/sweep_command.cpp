@@ -13,8 +13,10 @@
 #include "app/process_pool.hpp"
 #include "app/progress.hpp"
 #include "app/scenario_run.hpp"
+#include "app/slurm_backend.hpp"
 #include "app/sweep_runs.hpp"
 #include "sweep/sweep_database.hpp"
+#include "sweep/sweep_report.hpp"
 #include "sweep/sweep_spec.hpp"
 #include "vertisim/sdk/params.hpp"
 
@@ -57,8 +59,8 @@ std::vector<sweep::MetricValue> read_result(const fs::path& file) {
     const auto a = line.find('\t');
     const auto b = a == std::string::npos ? a : line.find('\t', a + 1);
     if (b == std::string::npos) throw std::runtime_error(file.string() + ": malformed line");
-    out.push_back({line.substr(0, a), std::strtod(line.c_str() + a + 1, nullptr),
-                   line.substr(b + 1)});
+    out.push_back(
+        {line.substr(0, a), std::strtod(line.c_str() + a + 1, nullptr), line.substr(b + 1)});
   }
   return out;
 }
@@ -76,7 +78,9 @@ struct SweepFolders {
         shards(root / "shards"),
         report(root / "report"),
         slurm(root / "slurm") {}
-  fs::path shard_database(int k) const { return shards / ("shard-" + std::to_string(k) + ".sqlite"); }
+  fs::path shard_database(int k) const {
+    return shards / ("shard-" + std::to_string(k) + ".sqlite");
+  }
 };
 
 // The process of one run: this binary, `run` on the scenario with the run's overrides and seed.
@@ -95,8 +99,8 @@ ProcessJob run_job(const GlobalOptions& global, const sweep::SweepSpec& spec,
     job.argv.push_back("--set");
     job.argv.push_back(o.assignment);
   }
-  job.argv.insert(job.argv.end(), {"--seed", std::to_string(run.seed), "--no-outputs",
-                                   "--result", (folders.work / (run.id + ".tsv")).string()});
+  job.argv.insert(job.argv.end(), {"--seed", std::to_string(run.seed), "--no-outputs", "--result",
+                                   (folders.work / (run.id + ".tsv")).string()});
   job.log_file = folders.logs / (run.id + ".log");
   job.time_limit_s = time_limit_s;
   return job;
@@ -177,17 +181,16 @@ LocalOutcome run_locally(const GlobalOptions& global, const sweep::SweepSpec& sp
   return outcome;
 }
 
-int finish(const sweep::SweepSpec& spec, const SweepFolders& folders, const sweep::SweepDatabase& db,
-           std::size_t total, std::size_t skipped, const LocalOutcome& o, bool write_csv) {
+int finish(const sweep::SweepSpec& spec, const SweepFolders& folders,
+           const sweep::SweepDatabase& db, std::size_t total, std::size_t skipped,
+           const LocalOutcome& o, bool write_csv) {
   if (write_csv) db.write_csv(folders.csv);
   const std::size_t ok = db.completed().size();
   const auto failures = db.failures();
   std::printf("%s: %zu runs: %zu ok (%zu already done), %zu failed, %zu pending\n",
-              spec.name.c_str(), total, ok, skipped, failures.size(),
-              total - ok - failures.size());
+              spec.name.c_str(), total, ok, skipped, failures.size(), total - ok - failures.size());
   for (std::size_t i = 0; i < failures.size() && i < 10; ++i)
-    std::printf("  failed %s: %s (log %s)\n", failures[i].first.c_str(),
-                failures[i].second.c_str(),
+    std::printf("  failed %s: %s (log %s)\n", failures[i].first.c_str(), failures[i].second.c_str(),
                 (folders.logs / (failures[i].first + ".log")).string().c_str());
   if (failures.size() > 10) std::printf("  ... and %zu more\n", failures.size() - 10);
   std::printf("database %s\n", db.file().string().c_str());
@@ -197,6 +200,74 @@ int finish(const sweep::SweepSpec& spec, const SweepFolders& folders, const swee
     return 128 + o.interrupt_signal;
   }
   return failures.empty() ? 0 : 1;
+}
+
+// `--backend slurm`: one array task per shard, each `vertisim sweep FILE --shard K/N` into its
+// own shard database; with --wait, followed to its end and collected.
+int submit_to_slurm(const GlobalOptions& global, const SweepOptions& options,
+                    const sweep::SweepSpec& spec, const SweepExpansion& expansion,
+                    const SweepFolders& folders) {
+  namespace slurm = vertisim::app::slurm;
+  slurm::SlurmArray job;
+  job.job_name = "vertisim-" + spec.name;
+  const int wanted = options.shards ? *options.shards : spec.slurm.shards;
+  if (wanted < 0) throw sdk::ParamError({"--shards", 0, 0}, "", "expected a positive number");
+  job.shards = static_cast<int>(
+      std::min<std::size_t>(wanted > 0 ? static_cast<std::size_t>(wanted)
+                                       : std::min<std::size_t>(expansion.runs.size(), 100),
+                            expansion.runs.size()));
+  job.resources = {spec.slurm.partition, spec.slurm.time,          spec.slurm.mem,
+                   spec.slurm.account,   spec.slurm.cpus_per_task, spec.slurm.options};
+  job.slurm_dir = folders.slurm;
+  job.working_dir = fs::current_path();
+  job.task_argv = {this_executable().string(), "--log-level", global.log_level};
+  for (const auto& p : global.plugin_paths) {
+    job.task_argv.push_back("--plugin-path");
+    job.task_argv.push_back(fs::absolute(p).string());
+  }
+  job.task_argv.insert(job.task_argv.end(), {"sweep", spec.source_file.string(), "--jobs",
+                                             std::to_string(spec.slurm.cpus_per_task)});
+  for (const auto& o : options.overrides) {
+    job.task_argv.push_back("--set");
+    job.task_argv.push_back(o);
+  }
+  if (options.run_time_limit_s > 0) {
+    job.task_argv.push_back("--run-time-limit");
+    job.task_argv.push_back(std::to_string(options.run_time_limit_s));
+  }
+  // The main database records the expansion now, so --dry-run and --report see every run.
+  {
+    const sweep::SweepDatabase db(folders.database, spec, expansion.runs, expansion.runs,
+                                  VERTISIM_VERSION);
+  }
+  const slurm::SubmittedArray submitted = slurm::submit_array(job);
+  std::printf("%s: %zu runs in %d array tasks: Slurm job %s (script %s)\n", spec.name.c_str(),
+              expansion.runs.size(), job.shards, submitted.job_id.c_str(),
+              (folders.slurm / "sweep.sbatch").string().c_str());
+  if (!options.wait) {
+    std::printf("when it has ended: vertisim sweep %s --collect\n",
+                spec.source_file.string().c_str());
+    return 0;
+  }
+  slurm::WaitOptions wait;
+  wait.poll_interval = std::chrono::milliseconds(2000);
+  Progress progress("slurm job " + submitted.job_id, static_cast<std::size_t>(job.shards));
+  wait.progress = [&](const slurm::ArrayProgress& p) {
+    progress.update(static_cast<std::size_t>(p.finished),
+                    std::to_string(p.running) + " running, " + std::to_string(p.pending) +
+                        " pending" +
+                        (p.pending_reason.empty() ? "" : " (" + p.pending_reason + ")"));
+  };
+  const slurm::ArrayOutcome outcome =
+      slurm::wait_for_array(submitted.job_id, job.shards, job.slurm_dir, wait);
+  progress.finish();
+  for (const auto& t : outcome.tasks)
+    if (!t.succeeded()) std::printf("  array task: %s\n", slurm::describe(t).c_str());
+  SweepOptions collect = options;
+  collect.collect = true;
+  collect.wait = false;
+  const int rc = sweep_command(global, collect);
+  return outcome.all_succeeded() ? rc : std::max(rc, 1);
 }
 
 }  // namespace
@@ -221,10 +292,10 @@ int sweep_command(const GlobalOptions& global, const SweepOptions& options) {
       const sweep::SweepDatabase db(folders.database, spec, expansion.runs, {}, VERTISIM_VERSION);
       done = db.completed();
     }
-    std::printf("%s: %zu variants x %zu cells x %d replications = %zu runs%s\n", spec.name.c_str(),
-                spec.variants.size(), spec.cells(), spec.replications, expansion.runs.size(),
-                shard.n ? (", shard " + options.shard + ": " + std::to_string(mine.size())).c_str()
-                        : "");
+    std::printf(
+        "%s: %zu variants x %zu cells x %d replications = %zu runs%s\n", spec.name.c_str(),
+        spec.variants.size(), spec.cells(), spec.replications, expansion.runs.size(),
+        shard.n ? (", shard " + options.shard + ": " + std::to_string(mine.size())).c_str() : "");
     print_runs(spec, mine, done);
     return 0;
   }
@@ -248,12 +319,24 @@ int sweep_command(const GlobalOptions& global, const SweepOptions& options) {
   }
 
   if (options.report) {
-    throw std::runtime_error("--report: not built yet");
+    if (!fs::exists(folders.database))
+      throw std::runtime_error("no sweep database " + folders.database.string() +
+                               " to report on; run the sweep first");
+    {
+      // Checks the database belongs to this expansion before reporting on it.
+      const sweep::SweepDatabase db(folders.database, spec, expansion.runs, {}, VERTISIM_VERSION);
+    }
+    sweep::SweepReportOptions report;
+    if (!options.no_figures) {
+      report.python = python_interpreter();
+      report.figures_module = python_module("vertisim_figures.py");
+    }
+    sweep::write_sweep_report(folders.database, folders.report, report);
+    std::printf("report in %s\n", (folders.report / "report.html").string().c_str());
+    return 0;
   }
 
-  if (options.backend == "slurm") {
-    throw std::runtime_error("--backend slurm: not built yet");
-  }
+  if (options.backend == "slurm") return submit_to_slurm(global, options, spec, expansion, folders);
 
   const fs::path db_file = shard.n ? folders.shard_database(shard.k) : folders.database;
   sweep::SweepDatabase db(db_file, spec, expansion.runs, mine, VERTISIM_VERSION);

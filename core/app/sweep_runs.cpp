@@ -33,9 +33,8 @@ SweepExpansion expand_sweep(const sweep::SweepSpec& spec, const plugin::PluginCa
         swapping.push_back({spec.axes[a].key_path + "=" + spec.axes[a].values[levels[a]],
                             spec.source_file.filename().string() + ": grid." +
                                 spec.axes[a].key_path + "[" + std::to_string(levels[a]) + "]"});
-      VariantScenario loaded =
-          load_variant_scenario(spec.scenario_file, base, before, swapping, {},
-                                "variant '" + variant.name + "', reset");
+      VariantScenario loaded = load_variant_scenario(spec.scenario_file, base, before, swapping, {},
+                                                     "variant '" + variant.name + "', reset");
       const config::Scenario& s = loaded.scenario;
       load_plugins(catalog, s);  // every parameter checked before any run
       std::vector<std::string> plugins;

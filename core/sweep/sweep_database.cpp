@@ -141,8 +141,7 @@ void SweepDatabase::exec(const std::string& sql) const {
 
 SweepDatabase::SweepDatabase(const fs::path& file, const SweepSpec& spec,
                              const std::vector<SweepRun>& all_runs,
-                             const std::vector<SweepRun>& runs,
-                             const std::string& vertisim_version)
+                             const std::vector<SweepRun>& runs, const std::string& vertisim_version)
     : file_(file) {
   std::error_code ec;
   if (file.has_parent_path()) fs::create_directories(file.parent_path(), ec);
@@ -260,8 +259,7 @@ std::set<std::string> SweepDatabase::completed() const {
 
 std::vector<std::pair<std::string, std::string>> SweepDatabase::failures() const {
   std::vector<std::pair<std::string, std::string>> out;
-  Statement s(db_, "SELECT run_id, error FROM runs WHERE status='failed' ORDER BY position",
-              file_);
+  Statement s(db_, "SELECT run_id, error FROM runs WHERE status='failed' ORDER BY position", file_);
   while (s.next()) out.emplace_back(s.text(0), s.text(1));
   return out;
 }
@@ -269,8 +267,8 @@ std::vector<std::pair<std::string, std::string>> SweepDatabase::failures() const
 void SweepDatabase::record(const RunResult& r) {
   exec("BEGIN IMMEDIATE");
   try {
-    Statement update(db_,
-                     "UPDATE runs SET status=?, error=?, wall_s=?, shard=? WHERE run_id=?", file_);
+    Statement update(db_, "UPDATE runs SET status=?, error=?, wall_s=?, shard=? WHERE run_id=?",
+                     file_);
     update.bind(1, std::string(r.ok ? "ok" : "failed"));
     if (r.ok)
       update.bind_null(2);
@@ -312,9 +310,9 @@ std::size_t SweepDatabase::merge(const fs::path& shard) {
       Statement other(db_, "SELECT value FROM shard.sweep WHERE key='sweep_hash'", shard);
       const std::string theirs = other.next() ? other.text(0) : "";
       if (theirs != hash)
-        throw std::runtime_error(
-            shard.string() + ": a shard of another expansion (hash '" + theirs + "', this sweep's " +
-            "is " + hash + "); it is not merged: collect it into its own sweep's folder");
+        throw std::runtime_error(shard.string() + ": a shard of another expansion (hash '" +
+                                 theirs + "', this sweep's " + "is " + hash +
+                                 "); it is not merged: collect it into its own sweep's folder");
     }
     exec("BEGIN IMMEDIATE");
     // Finished runs of the shard replace this database's, except that an ok run stays ok.

@@ -16,8 +16,9 @@ using sdk::ParamNode;
 using sdk::Params;
 
 bool is_name(const std::string& s) {
-  return !s.empty() && s.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
-                                           "0123456789_.-") == std::string::npos;
+  return !s.empty() && s.find_first_not_of(
+                           "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
+                           "0123456789_.-") == std::string::npos;
 }
 
 std::string where(const sdk::SourceMark& m) {
@@ -51,10 +52,10 @@ std::string one_line(const ParamNode& value) {
 std::vector<Assignment> assignments_of(const ParamNode& map, const std::string& path) {
   if (map.type == ParamNode::Type::null) return {};
   if (map.type != ParamNode::Type::map)
-    throw ParamError(map.mark, path,
-                     std::string("expected a map of key.path: value, found a ") +
-                         sdk::to_string(map.type),
-                     "write {plugins.dispatch.plugin: dispatch.optimized}");
+    throw ParamError(
+        map.mark, path,
+        std::string("expected a map of key.path: value, found a ") + sdk::to_string(map.type),
+        "write {plugins.dispatch.plugin: dispatch.optimized}");
   std::vector<Assignment> out;
   for (const auto& e : map.entries) {
     if (e.key.empty() || e.key.front() == '.' || e.key.back() == '.' ||

@@ -3,12 +3,16 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "cli_runner.hpp"
 
@@ -597,4 +601,161 @@ TEST(Cli, PluginLogLinesAreTaggedWithTheInstance) {
       << r.output;
   EXPECT_NE(r.output.find("[debug] loaded plugin library "), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("[vertisim]"), std::string::npos) << r.output;
+}
+
+// ---- compare --replications: means, confidence intervals and paired differences over seeds.
+
+// Two on_demand variants (a run takes a few milliseconds): trips leave after 5 or 10 minutes.
+const std::string kWaitVariants =
+    " --variant 'w5: plugins.dispatch.params.max_wait=5 min'"
+    " --variant 'w10: plugins.dispatch.params.max_wait=10 min'";
+
+// The fields of the CSV line that starts with `prefix` ("flights.flown,1,w5,"), or none.
+std::vector<std::string> csv_line(const std::string& table, const std::string& prefix) {
+  const auto at = table.find("\n" + prefix);
+  if (at == std::string::npos) return {};
+  const std::string line = table.substr(at + 1, table.find('\n', at + 1) - at - 1);
+  std::vector<std::string> fields;
+  std::size_t p = 0;
+  while (true) {
+    const auto q = line.find(',', p);
+    fields.push_back(line.substr(p, q == std::string::npos ? std::string::npos : q - p));
+    if (q == std::string::npos) return fields;
+    p = q + 1;
+  }
+}
+
+// With --replications 3 each variant runs on the seeds s, s+1, s+2: the tidy CSV has n = 3,
+// the means of the three single-seed compares run with --seed s, s+1 and s+2, the interval
+// mean ± t(0.975, 2) · sd / √3 (t = 4.302653), and the paired difference w10 − w5 is the mean of
+// the per-seed differences; the table shows mean ± half width and a block of differences.
+TEST(Cli, CompareWithReplicationsGivesMeansAndPairedDifferencesOverTheSeeds) {
+  const TempFolder folder("compare-replications");
+  const fs::path csv = folder.path() / "table.csv";
+  const Result r = vertisim("compare " + kDefaultScenario + kWaitVariants +
+                            " --replications 3 --seed 7 -o " + csv.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* text :
+       {"seeds 7..9 (3 replications", "  n (ok runs) ", "difference vs w5", "  flights ", " ± "})
+    EXPECT_NE(r.output.find(text), std::string::npos) << text << "\n" << r.output;
+  const std::string table = read(csv);
+  EXPECT_EQ(table.rfind("metric,unit,variant,n,mean,sd,ci_low,ci_high,diff_mean,diff_low,"
+                        "diff_high,diff_excludes_zero\n",
+                        0),
+            0u)
+      << table;
+
+  // The same variants, one seed at a time.
+  std::map<std::string, std::vector<std::vector<double>>> single;  // metric -> seed -> {w5, w10}
+  const char* metrics[] = {"flights.flown", "passengers.wait_s.mean", "energy.flight_kwh",
+                           "aircraft.utilization"};
+  for (int seed = 7; seed <= 9; ++seed) {
+    const fs::path one = folder.path() / ("seed-" + std::to_string(seed) + ".csv");
+    const Result s = vertisim("compare " + kDefaultScenario + kWaitVariants + " --seed " +
+                              std::to_string(seed) + " -o " + one.string());
+    ASSERT_EQ(s.exit_code, 0) << s.output;
+    const std::string t = read(one);
+    ASSERT_EQ(t.rfind("metric,unit,w5,w10\n", 0), 0u) << t;
+    for (const char* m : metrics) {
+      const auto f = csv_line(t, std::string(m) + ",");
+      ASSERT_EQ(f.size(), 4u) << m << "\n" << t;
+      single[m].push_back({std::stod(f[2]), std::stod(f[3])});
+    }
+  }
+  const double t975_2 = 4.302652729911275;
+  for (const char* m : metrics) {
+    double diff = 0.0;
+    for (std::size_t v = 0; v < 2; ++v) {
+      const std::string name = v == 0 ? "w5" : "w10";
+      const auto row = csv_line(table, std::string(m) + ",");
+      const auto fields = csv_line(table, std::string(m) + "," + row[1] + "," + name + ",");
+      ASSERT_EQ(fields.size(), 12u) << m << ' ' << name << "\n" << table;
+      EXPECT_EQ(fields[3], "3") << m << ' ' << name;
+      double mean = 0.0;
+      for (const auto& s : single[m]) mean += s[v] / 3.0;
+      double squares = 0.0;
+      for (const auto& s : single[m]) squares += (s[v] - mean) * (s[v] - mean);
+      const double sd = std::sqrt(squares / 2.0);
+      const double tolerance = 1e-9 * std::max(1.0, std::abs(mean));
+      EXPECT_NEAR(std::stod(fields[4]), mean, tolerance) << m << ' ' << name;
+      EXPECT_NEAR(std::stod(fields[5]), sd, 1e-9 * std::max(1.0, sd)) << m << ' ' << name;
+      if (sd > 0) {
+        EXPECT_NEAR(std::stod(fields[6]), mean - t975_2 * sd / std::sqrt(3.0), tolerance) << m;
+        EXPECT_NEAR(std::stod(fields[7]), mean + t975_2 * sd / std::sqrt(3.0), tolerance) << m;
+      }
+      if (v == 0) {
+        // The baseline: no difference to itself.
+        EXPECT_EQ(fields[8] + fields[9] + fields[10] + fields[11], "") << m;
+        continue;
+      }
+      for (const auto& s : single[m]) diff += (s[1] - s[0]) / 3.0;
+      EXPECT_NEAR(std::stod(fields[8]), diff, 1e-9 * std::max(1.0, std::abs(diff))) << m;
+      EXPECT_LE(std::stod(fields[9]), diff) << m;
+      EXPECT_GE(std::stod(fields[10]), diff) << m;
+      EXPECT_TRUE(fields[11] == "0" || fields[11] == "1") << m;
+    }
+  }
+}
+
+// --replications 1 (the default) is the single-seed compare; a --baseline that names no variant
+// is bad input, stopped before any run.
+TEST(Cli, CompareReplicationsOptionsAreChecked) {
+  const TempFolder folder("compare-replications-options");
+  const fs::path one = folder.path() / "one.csv", plain = folder.path() / "plain.csv";
+  ASSERT_EQ(vertisim("compare " + kDefaultScenario + kWaitVariants + " --replications 1 -o " +
+                     one.string())
+                .exit_code,
+            0);
+  ASSERT_EQ(
+      vertisim("compare " + kDefaultScenario + kWaitVariants + " -o " + plain.string()).exit_code,
+      0);
+  const std::string a = read(one), b = read(plain);
+  EXPECT_EQ(a.rfind("metric,unit,w5,w10\nstatus,,ok,ok\n", 0), 0u) << a;
+  EXPECT_EQ(csv_line(a, "flights.flown,"), csv_line(b, "flights.flown,"));
+
+  const Result bad =
+      vertisim("compare " + kDefaultScenario + kWaitVariants +
+               " --replications 3 --baseline w7 -o " + (folder.path() / "bad.csv").string());
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("--baseline"), std::string::npos) << bad.output;
+  EXPECT_NE(bad.output.find("no variant is named 'w7'"), std::string::npos) << bad.output;
+  EXPECT_FALSE(fs::exists(folder.path() / "bad.csv"));
+  const Result zero = vertisim("compare " + kDefaultScenario + " --replications 0");
+  EXPECT_EQ(zero.exit_code, 2) << zero.output;
+}
+
+// A variant whose runs fail: each failed run counts against its n, the status row says how many
+// of the replications failed, its statistics are those of its ok runs (none here), the others
+// are tabulated with their differences against the baseline (--baseline), and compare exits 1.
+TEST(Cli, CompareWithReplicationsCountsTheFailedRunsOfAVariant) {
+  const TempFolder folder("compare-replications-failed");
+  const fs::path csv = folder.path() / "table.csv";
+  const std::string nowhere = (folder.path() / "nowhere").string();
+  const Result r = vertisim("compare " + kDefaultScenario +
+                            " --variant 'broken: plugins.dispatch.plugin=dispatch.optimized;"
+                            " planning.plan=" +
+                            nowhere + "'" + kWaitVariants + " --replications 2 --baseline w5 -o " +
+                            csv.string());
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  const auto status = r.output.find("\n  status ");
+  ASSERT_NE(status, std::string::npos) << r.output;
+  const std::string status_row = r.output.substr(status, r.output.find('\n', status + 1) - status);
+  EXPECT_NE(status_row.find(" 2 of 2 failed "), std::string::npos) << status_row;
+  EXPECT_NE(status_row.find(" ok "), std::string::npos) << status_row;
+  EXPECT_NE(r.output.find("difference vs w5"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("\n  broken seed 2015 failed: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("vertisim: error: 2 of 6 runs failed: broken (2)"), std::string::npos)
+      << r.output;
+  const std::string table = read(csv);
+  const auto broken = csv_line(table, "flights.flown,1,broken,");
+  ASSERT_EQ(broken.size(), 12u) << table;
+  EXPECT_EQ(broken[3], "0") << table;
+  EXPECT_EQ(broken[4], "") << table;
+  const auto w10 = csv_line(table, "flights.flown,1,w10,");
+  ASSERT_EQ(w10.size(), 12u) << table;
+  EXPECT_EQ(w10[3], "2") << table;
+  EXPECT_NE(w10[8], "") << table;  // paired against w5
+  const auto w5 = csv_line(table, "flights.flown,1,w5,");
+  ASSERT_EQ(w5.size(), 12u) << table;
+  EXPECT_EQ(w5[8], "") << table;  // the baseline
 }

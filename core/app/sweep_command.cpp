@@ -261,13 +261,19 @@ int submit_to_slurm(const GlobalOptions& global, const SweepOptions& options,
   const slurm::ArrayOutcome outcome =
       slurm::wait_for_array(submitted.job_id, job.shards, job.slurm_dir, wait);
   progress.finish();
+  // A task that exited 1 ran its shard to the end with some runs failed: those are listed
+  // with their errors below. Any other outcome means the task itself did not finish.
+  bool tasks_ok = true;
   for (const auto& t : outcome.tasks)
-    if (!t.succeeded()) std::printf("  array task: %s\n", slurm::describe(t).c_str());
+    if (!t.exit_code || (*t.exit_code != 0 && *t.exit_code != 1)) {
+      tasks_ok = false;
+      std::printf("  array %s\n", slurm::describe(t).c_str());
+    }
   SweepOptions collect = options;
   collect.collect = true;
   collect.wait = false;
   const int rc = sweep_command(global, collect);
-  return outcome.all_succeeded() ? rc : std::max(rc, 1);
+  return tasks_ok && !outcome.timed_out ? rc : std::max(rc, 1);
 }
 
 }  // namespace

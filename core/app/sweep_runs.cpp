@@ -5,6 +5,7 @@
 #include "config/content_hash.hpp"
 
 #include <map>
+#include <optional>
 
 namespace vertisim::app {
 
@@ -20,7 +21,15 @@ std::vector<config::LabelledOverride> labelled(const std::vector<sweep::Assignme
 
 SweepExpansion expand_sweep(const sweep::SweepSpec& spec, const plugin::PluginCatalog& catalog) {
   const std::vector<config::LabelledOverride> before = labelled(spec.set);
-  const config::Scenario base = config::load_scenario_labelled(spec.scenario_file, before);
+  config::Scenario base;
+  try {
+    base = config::load_scenario_labelled(spec.scenario_file, before);
+  } catch (const sdk::ParamError& e) {
+    for (const sweep::Assignment& a : spec.set)
+      if (e.mark().file == a.label)
+        throw sdk::ParamError({a.file, a.line, a.column}, e.key_path(), e.problem(), e.hint());
+    throw;
+  }
   SweepExpansion out;
   const std::size_t cells = spec.cells();
   for (std::size_t v = 0; v < spec.variants.size(); ++v) {
@@ -33,10 +42,27 @@ SweepExpansion expand_sweep(const sweep::SweepSpec& spec, const plugin::PluginCa
         swapping.push_back({spec.axes[a].key_path + "=" + spec.axes[a].values[levels[a]],
                             spec.source_file.filename().string() + ": grid." +
                                 spec.axes[a].key_path + "[" + std::to_string(levels[a]) + "]"});
-      VariantScenario loaded = load_variant_scenario(spec.scenario_file, base, before, swapping, {},
-                                                     "variant '" + variant.name + "', reset");
-      const config::Scenario& s = loaded.scenario;
-      load_plugins(catalog, s);  // every parameter checked before any run
+      // An error in one of the sweep's own assignments points at it in the sweep file.
+      const auto located = [&](const sdk::ParamError& e) {
+        for (const auto* list : {&spec.set, &variant.assignments})
+          for (const sweep::Assignment& a : *list)
+            if (e.mark().file == a.label)
+              return sdk::ParamError(
+                  {a.file, a.line, a.column}, e.key_path(), e.problem(),
+                  e.hint().empty() ? "in " + a.label : e.hint() + "; in " + a.label);
+        return sdk::ParamError(e.mark(), e.key_path(), e.problem(),
+                               (e.hint().empty() ? "" : e.hint() + "; ") + "in variant '" +
+                                   variant.name + "', cell " + spec.cell_label(c));
+      };
+      std::optional<VariantScenario> loaded;
+      try {
+        loaded = load_variant_scenario(spec.scenario_file, base, before, swapping, {},
+                                       "variants." + variant.name + " (reset)");
+        load_plugins(catalog, loaded->scenario);  // every parameter checked before any run
+      } catch (const sdk::ParamError& e) {
+        throw located(e);
+      }
+      const config::Scenario& s = loaded->scenario;
       std::vector<std::string> plugins;
       for (const config::PluginChoice* slot : plugin_slots(s)) {
         const plugin::PluginInfo* info = catalog.find(slot->name);
@@ -57,7 +83,7 @@ SweepExpansion expand_sweep(const sweep::SweepSpec& spec, const plugin::PluginCa
         run.id = h.hex();
         out.runs.push_back(std::move(run));
       }
-      out.overrides.push_back(std::move(loaded.overrides));
+      out.overrides.push_back(std::move(loaded->overrides));
     }
   }
   // Two variants (or cells) that resolve to the same scenario would share their runs' ids.

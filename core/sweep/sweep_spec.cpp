@@ -21,10 +21,6 @@ bool is_name(const std::string& s) {
                            "0123456789_.-") == std::string::npos;
 }
 
-std::string where(const sdk::SourceMark& m) {
-  return m.file + ":" + std::to_string(m.line) + ":" + std::to_string(m.column);
-}
-
 // A value as YAML text that `--set key=<text>` reads back as the same tree.
 std::string yaml_text(const ParamNode& value) {
   if (value.type == ParamNode::Type::null) return "";
@@ -62,7 +58,8 @@ std::vector<Assignment> assignments_of(const ParamNode& map, const std::string& 
         e.key.find("..") != std::string::npos)
       throw ParamError(e.key_mark, path + "." + e.key, "not a key path",
                        "write dotted keys, e.g. plugins.dispatch.params.max_wait");
-    out.push_back({e.key + "=" + yaml_text(e.value), where(e.value.mark)});
+    out.push_back({e.key + "=" + yaml_text(e.value), path + "." + e.key, e.value.mark.file,
+                   e.value.mark.line, e.value.mark.column});
   }
   return out;
 }

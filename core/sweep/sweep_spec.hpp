@@ -28,7 +28,9 @@ namespace vertisim::sweep {
 // One `key.path=value` assignment (the value as YAML text), where it was written.
 struct Assignment {
   std::string text;   // "plugins.dispatch.plugin=dispatch.optimized"
-  std::string label;  // "sweep.yaml:12:5" — the mark of the value, for error messages
+  std::string label;  // "variants.optimized.plugins.dispatch.plugin": names it in marks
+  std::string file;   // the sweep file, as given
+  int line = 0, column = 0;  // of the value
 };
 
 struct SweepVariant {

@@ -21,3 +21,25 @@ add_test(NAME slurm_backend_cluster
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_backend_integration.sh
     $<TARGET_FILE:slurm_backend_probe> ${CMAKE_CURRENT_BINARY_DIR}/slurm-integration)
 set_tests_properties(slurm_backend_cluster PROPERTIES LABELS slurm RUN_SERIAL TRUE TIMEOUT 300)
+
+# `vertisim sweep` end to end through the real binary: expansion, a deliberately crashing plugin
+# (tests/sweep/test_plugins, loaded with --plugin-path), resume after kill -9, shards, report.
+set(sweep_test_plugin_dir "${CMAKE_CURRENT_BINARY_DIR}/test-plugins")
+vertisim_add_plugin(vertisim_test_crashing_wind SOURCES test_plugins/crashing_wind.cpp
+  OUTPUT_DIRECTORY "${sweep_test_plugin_dir}" NO_INSTALL)
+add_executable(sweep_cli_test sweep_cli_test.cpp)
+target_include_directories(sweep_cli_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/app)
+target_link_libraries(sweep_cli_test PRIVATE GTest::gtest_main PkgConfig::SQLITE3)
+target_compile_definitions(sweep_cli_test PRIVATE
+  VERTISIM_CLI="$<TARGET_FILE:vertisim>"
+  VERTISIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  VERTISIM_TEST_PLUGIN_DIR="${sweep_test_plugin_dir}")
+add_dependencies(sweep_cli_test vertisim vertisim_all_plugins vertisim_test_crashing_wind)
+gtest_discover_tests(sweep_cli_test TEST_PREFIX "sweep." PROPERTIES ENVIRONMENT "VERTISIM_PLUGIN_PATH=")
+
+# The example sweep locally and through a real single-node Slurm: the same results.
+add_test(NAME sweep_slurm_example
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_slurm_example.sh $<TARGET_FILE:vertisim>
+    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/slurm-example)
+set_tests_properties(sweep_slurm_example PROPERTIES LABELS slurm RUN_SERIAL TRUE TIMEOUT 600
+  ENVIRONMENT "VERTISIM_PLUGIN_PATH=")

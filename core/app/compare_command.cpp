@@ -12,6 +12,7 @@
 
 #include "app/commands.hpp"
 #include "app/scenario_run.hpp"
+#include "app/variant_scenario.hpp"
 #include "sweep/replication_statistics.hpp"
 #include "vertisim/sdk/atomic_file.hpp"
 
@@ -95,40 +96,16 @@ sdk::ParamError name_variant(const sdk::ParamError& e, const Variant& v) {
                          e.hint().empty() ? where : e.hint() + "; " + where);
 }
 
-// Every plugin slot of a scenario.
-std::vector<const config::PluginChoice*> plugin_slots(const config::Scenario& s) {
-  std::vector<const config::PluginChoice*> slots{&s.wind, &s.aircraft, &s.charger, &s.demand,
-                                                 &s.dispatch};
-  if (s.planner) slots.push_back(&*s.planner);
-  for (const auto& o : s.outputs) slots.push_back(&o);
-  return slots;
-}
-
-// The scenario of a variant: the base file, --set, the variant's overrides, --seed. A slot whose
-// plugin the variant swaps (plugins.dispatch.plugin=dispatch.optimized) gets the new plugin's
-// default params: the base's params, written for the old plugin, are reset to {} before the
-// variant's overrides, so params the variant sets itself still apply.
 config::Scenario load_variant(const ScenarioOptions& options, const config::Scenario& base,
                               const Variant& v) {
-  auto overrides = [&](const std::vector<std::string>& resets) {
-    std::vector<config::LabelledOverride> all;
-    for (const std::string& a : options.overrides) all.push_back({a});
-    for (const std::string& r : resets) all.push_back({r, "variant '" + v.name + "', reset"});
-    for (const std::string& a : v.overrides) all.push_back({a, override_label(v, a)});
-    if (options.seed) all.push_back({"seed=" + std::to_string(*options.seed), "--seed"});
-    return all;
-  };
-  config::Scenario s = config::load_scenario_labelled(options.file, overrides({}));
-  std::vector<std::string> resets;
-  for (const config::PluginChoice* slot : plugin_slots(s))
-    for (const config::PluginChoice* was : plugin_slots(base))
-      if (slot->instance == was->instance && slot->name != was->name) {
-        spdlog::info("variant {}: {} is {} instead of {}; {} start from its defaults", v.name,
-                     slot->instance, slot->name, was->name, was->params_path);
-        resets.push_back(was->params_path + "={}");
-      }
-  if (resets.empty()) return s;
-  return config::load_scenario_labelled(options.file, overrides(resets));
+  std::vector<config::LabelledOverride> before, swapping, after;
+  for (const std::string& a : options.overrides) before.push_back({a});
+  for (const std::string& a : v.overrides) swapping.push_back({a, override_label(v, a)});
+  if (options.seed) after.push_back({"seed=" + std::to_string(*options.seed), "--seed"});
+  VariantScenario loaded = load_variant_scenario(options.file, base, before, swapping, after,
+                                                 "variant '" + v.name + "', reset");
+  for (const std::string& note : loaded.resets) spdlog::info("variant {}: {}", v.name, note);
+  return std::move(loaded.scenario);
 }
 
 // An error message on one line (an audit failure lists its findings on lines of their own).

@@ -1,7 +1,5 @@
 #include "app/variant_scenario.hpp"
 
-#include <spdlog/spdlog.h>
-
 namespace vertisim::app {
 
 std::vector<const config::PluginChoice*> plugin_slots(const config::Scenario& s) {
@@ -25,13 +23,13 @@ VariantScenario load_variant_scenario(const std::filesystem::path& file,
     out.insert(out.end(), after.begin(), after.end());
     return out;
   };
-  VariantScenario v{config::load_scenario_labelled(file, all({})), all({})};
+  VariantScenario v{config::load_scenario_labelled(file, all({})), all({}), {}};
   std::vector<config::LabelledOverride> resets;
   for (const config::PluginChoice* slot : plugin_slots(v.scenario))
     for (const config::PluginChoice* was : plugin_slots(base))
       if (slot->instance == was->instance && slot->name != was->name) {
-        spdlog::debug("{}: {} is {} instead of {}; {} start from its defaults", reset_label,
-                      slot->instance, slot->name, was->name, was->params_path);
+        v.resets.push_back(slot->instance + " is " + slot->name + " instead of " + was->name +
+                           "; " + was->params_path + " start from its defaults");
         resets.push_back({was->params_path + "={}", reset_label});
       }
   if (resets.empty()) return v;

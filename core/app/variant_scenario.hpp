@@ -20,6 +20,9 @@ struct VariantScenario {
   // Every override in the order applied: `before`, one `<params_path>={}` per slot whose plugin
   // differs from the base's, `swapping`, `after`. What a child process gets as --set.
   std::vector<config::LabelledOverride> overrides;
+  // One line per reset slot: "plugins.dispatch is dispatch.optimized instead of
+  // dispatch.on_demand; plugins.dispatch.params start from its defaults".
+  std::vector<std::string> resets;
 };
 
 // Loads `file` with `before`, `swapping` and `after` applied in this order. Every slot whose

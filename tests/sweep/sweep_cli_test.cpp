@@ -317,6 +317,46 @@ TEST(SweepCli, ResumingAfterKill9GivesTheDatabaseOfAnUninterruptedSweep) {
       << "result files of finished runs are removed";
 }
 
+TEST(SweepCli, CtrlCStopsTheRunsLeavesTheDatabaseConsistentAndTheNextInvocationResumes) {
+  TempFolder folder("interrupt");
+  const fs::path whole = folder.path() / "whole", stopped = folder.path() / "stopped";
+  const fs::path file = folder.write("small.yaml", small_sweep(whole, 5));
+  ASSERT_EQ(vertisim("sweep " + file.string() + " --jobs 2").exit_code, 0);
+
+  const pid_t pid =
+      start({"sweep", file.string(), "--jobs", "2", "--set", "output=" + stopped.string()});
+  ASSERT_GT(pid, 0);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (std::chrono::steady_clock::now() < deadline) {
+    const auto done = fs::exists(stopped / "sweep.sqlite")
+                          ? query(stopped / "sweep.sqlite",
+                                  "SELECT count(*) FROM runs WHERE status='ok'", true)
+                          : std::vector<std::string>{};
+    if (!done.empty() && std::stoi(done.front()) >= 2) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  kill(pid, SIGINT);
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  const int code = WEXITSTATUS(status);
+  // 130 when it was stopped in the middle; 0 if the last run had just finished.
+  EXPECT_TRUE(code == 130 || code == 0) << code;
+  // Runs the interruption cancelled are pending, not failed: nothing half-recorded.
+  EXPECT_EQ(query(stopped / "sweep.sqlite", "SELECT count(*) FROM runs WHERE status='failed'")
+                .front(),
+            "0");
+  EXPECT_EQ(query(stopped / "sweep.sqlite",
+                  "SELECT count(*) FROM runs r WHERE status='ok' AND NOT EXISTS (SELECT 1 FROM "
+                  "metrics m WHERE m.run_id = r.run_id)")
+                .front(),
+            "0");
+  const CliResult resumed =
+      vertisim("sweep " + file.string() + " --jobs 2 --set output=" + stopped.string());
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_EQ(results_of(stopped / "sweep.sqlite"), results_of(whole / "sweep.sqlite"));
+}
+
 TEST(SweepCli, ShardsCollectedEqualOneProcessAndOtherSweepsAreRefused) {
   TempFolder folder("shards");
   const fs::path one = folder.path() / "one", sharded = folder.path() / "sharded";

@@ -99,8 +99,16 @@ ProcessJob run_job(const GlobalOptions& global, const sweep::SweepSpec& spec,
     job.argv.push_back("--set");
     job.argv.push_back(o.assignment);
   }
-  job.argv.insert(job.argv.end(), {"--seed", std::to_string(run.seed), "--no-outputs", "--result",
-                                   (folders.work / (run.id + ".tsv")).string()});
+  job.argv.insert(job.argv.end(), {"--seed", std::to_string(run.seed)});
+  if (spec.tables) {
+    // The run's rows through the output.sqlite sink alone, into a folder of its own.
+    job.argv.insert(job.argv.end(),
+                    {"--set", "outputs.sinks=[{plugin: output.sqlite, params: {file: run.sqlite}}]",
+                     "-o", (folders.work / run.id).string()});
+  } else {
+    job.argv.push_back("--no-outputs");
+  }
+  job.argv.insert(job.argv.end(), {"--result", (folders.work / (run.id + ".tsv")).string()});
   job.log_file = folders.logs / (run.id + ".log");
   job.time_limit_s = time_limit_s;
   return job;
@@ -162,9 +170,11 @@ LocalOutcome run_locally(const GlobalOptions& global, const sweep::SweepSpec& sp
       if (!p.last_error_line.empty() && p.outcome != ProcessOutcome::failed_to_start)
         r.error += ": " + p.last_error_line;
     }
+    if (spec.tables) r.tables = folders.work / p.id / "run.sqlite";
     db.record(r);
     std::error_code ec;
     fs::remove(result, ec);
+    if (spec.tables) fs::remove_all(folders.work / p.id, ec);
     if (r.ok) {
       ++outcome.ok;
       fs::remove(folders.logs / (p.id + ".log"), ec);  // a failed run's log is kept

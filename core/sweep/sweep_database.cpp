@@ -264,7 +264,76 @@ std::vector<std::pair<std::string, std::string>> SweepDatabase::failures() const
   return out;
 }
 
+// The columns of `table` in the attached schema `schema` but its own run_id, with their types.
+std::vector<std::pair<std::string, std::string>> table_columns(sqlite3* db, const fs::path& file,
+                                                               const std::string& schema,
+                                                               const std::string& table) {
+  std::vector<std::pair<std::string, std::string>> out;
+  Statement s(db, "SELECT name, type FROM pragma_table_info(?, ?)", file);
+  s.bind(1, table).bind(2, schema);
+  while (s.next())
+    if (s.text(0) != "run_id") out.emplace_back(s.text(0), s.text(1));
+  return out;
+}
+
+std::string quoted(const std::string& name) {
+  std::string out = "\"";
+  for (char c : name) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + '"';
+}
+
+// Copies the rows of the run tables of `schema` (an attached run or shard database) into the
+// sweep's tables of the same name, keyed by the sweep's run id: `run_id` (a run database: every
+// row is this run's) or the shard's own run_id column (`run_id` empty).
+void copy_run_tables(sqlite3* db, const fs::path& file, const std::string& schema,
+                     const std::string& run_id) {
+  for (const char* table : kRunTables) {
+    const auto columns = table_columns(db, file, schema, table);
+    if (columns.empty()) continue;
+    std::string create = "CREATE TABLE IF NOT EXISTS main." + quoted(table) + " (run_id TEXT";
+    std::string list;
+    for (const auto& [name, type] : columns) {
+      create += ", " + quoted(name) + " " + type;
+      list += ", " + quoted(name);
+    }
+    Statement(db, create + ")", file).run();
+    Statement(db,
+              "CREATE INDEX IF NOT EXISTS main." + quoted(std::string(table) + "_run") + " ON " +
+                  quoted(table) + " (run_id)",
+              file)
+        .run();
+    if (!run_id.empty()) {
+      Statement erase(db, "DELETE FROM main." + quoted(table) + " WHERE run_id = ?", file);
+      erase.bind(1, run_id).run();
+      Statement copy(db,
+                     "INSERT INTO main." + quoted(table) + " (run_id" + list + ") SELECT ?" + list +
+                         " FROM " + schema + "." + quoted(table),
+                     file);
+      copy.bind(1, run_id).run();
+    } else {
+      // Rows of the shard's ok runs replace this database's rows of those runs.
+      const std::string ok = "SELECT run_id FROM " + schema + ".runs WHERE status='ok'";
+      Statement(db, "DELETE FROM main." + quoted(table) + " WHERE run_id IN (" + ok + ")", file)
+          .run();
+      Statement(db,
+                "INSERT INTO main." + quoted(table) + " (run_id" + list + ") SELECT run_id" + list +
+                    " FROM " + schema + "." + quoted(table) + " WHERE run_id IN (" + ok + ")",
+                file)
+          .run();
+    }
+  }
+}
+
 void SweepDatabase::record(const RunResult& r) {
+  if (r.ok && !r.tables.empty())
+    exec("ATTACH DATABASE " + json_string(r.tables.string()) + " AS run");
+  struct Detach {
+    const SweepDatabase* self;
+    bool attached;
+    ~Detach() {
+      if (attached) sqlite3_exec(self->db_, "DETACH DATABASE run", nullptr, nullptr, nullptr);
+    }
+  } detach{this, r.ok && !r.tables.empty()};
   exec("BEGIN IMMEDIATE");
   try {
     Statement update(db_, "UPDATE runs SET status=?, error=?, wall_s=?, shard=? WHERE run_id=?",
@@ -288,6 +357,7 @@ void SweepDatabase::record(const RunResult& r) {
     if (r.ok)
       for (const MetricValue& m : r.metrics)
         insert.bind(1, r.run_id).bind(2, m.name).bind(3, m.value).bind(4, m.unit).run();
+    if (detach.attached) copy_run_tables(db_, file_, "run", r.run_id);
     exec("COMMIT");
   } catch (...) {
     sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
@@ -328,6 +398,7 @@ std::size_t SweepDatabase::merge(const fs::path& shard) {
     exec(
         "INSERT OR REPLACE INTO metrics SELECT x.run_id, x.metric, x.value, x.unit FROM "
         "shard.metrics x JOIN shard.runs s ON s.run_id = x.run_id WHERE s.status='ok'");
+    copy_run_tables(db_, file_, "shard", "");
     Statement count(db_, "SELECT count(*) FROM shard.runs WHERE status<>'pending'", shard);
     if (count.next()) finished = static_cast<std::size_t>(count.integer(0));
     exec("COMMIT");

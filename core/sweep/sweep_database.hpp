@@ -40,7 +40,13 @@ struct RunResult {
   double wall_s = 0;  // the run's process, fork to exit
   std::vector<MetricValue> metrics;
   std::optional<int> shard;  // the Slurm array task that ran it
+  // A run database written by the output.sqlite sink, whose `flights` and `passengers` rows
+  // are stored with the run (sweeps with `tables: true`); empty: none.
+  std::filesystem::path tables;
 };
+
+// The run tables a sweep with `tables: true` stores, as output.sqlite names them.
+inline constexpr const char* kRunTables[] = {"flights", "passengers"};
 
 // The hash of the run ids in order: the identity of an expansion.
 std::string sweep_hash(const std::vector<SweepRun>& runs);

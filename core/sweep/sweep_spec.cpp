@@ -157,6 +157,7 @@ SweepSpec load_sweep(const fs::path& file, const std::vector<std::string>& overr
   s.first_seed = static_cast<std::uint64_t>(root.integer("first_seed", 1, {0, 9.0e15}));
   s.metrics = root.strings("metrics");
   s.jobs = static_cast<unsigned>(root.integer("jobs", 0, {0, 4096}));
+  s.tables = root.boolean("tables", false);
   s.output_dir = root.string("output", "out/" + s.name);
   if (s.output_dir.empty()) root.fail("output", "expected a folder, found ''");
 

@@ -13,6 +13,7 @@
 //   first_seed: 1                  default 1
 //   metrics: [name, ...]           reported by --report (every metric is stored); default all
 //   jobs: 0                        local workers; 0: every core
+//   tables: false                  also store each run's flights and passengers tables
 //   output: out/<name>             relative to the working directory
 //   slurm: {shards, partition, time, cpus_per_task, mem, account, options: [--x=y]}
 //
@@ -27,9 +28,9 @@ namespace vertisim::sweep {
 
 // One `key.path=value` assignment (the value as YAML text), where it was written.
 struct Assignment {
-  std::string text;   // "plugins.dispatch.plugin=dispatch.optimized"
-  std::string label;  // "variants.optimized.plugins.dispatch.plugin": names it in marks
-  std::string file;   // the sweep file, as given
+  std::string text;          // "plugins.dispatch.plugin=dispatch.optimized"
+  std::string label;         // "variants.optimized.plugins.dispatch.plugin": names it in marks
+  std::string file;          // the sweep file, as given
   int line = 0, column = 0;  // of the value
 };
 
@@ -63,6 +64,7 @@ struct SweepSpec {
   std::uint64_t first_seed = 1;
   std::vector<std::string> metrics;
   unsigned jobs = 0;
+  bool tables = false;               // also store each run's `flights` and `passengers` rows
   std::filesystem::path output_dir;  // as written, relative to the working directory
   SlurmSpec slurm;
 

@@ -328,10 +328,10 @@ TEST(SweepCli, CtrlCStopsTheRunsLeavesTheDatabaseConsistentAndTheNextInvocationR
   ASSERT_GT(pid, 0);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   while (std::chrono::steady_clock::now() < deadline) {
-    const auto done = fs::exists(stopped / "sweep.sqlite")
-                          ? query(stopped / "sweep.sqlite",
-                                  "SELECT count(*) FROM runs WHERE status='ok'", true)
-                          : std::vector<std::string>{};
+    const auto done =
+        fs::exists(stopped / "sweep.sqlite")
+            ? query(stopped / "sweep.sqlite", "SELECT count(*) FROM runs WHERE status='ok'", true)
+            : std::vector<std::string>{};
     if (!done.empty() && std::stoi(done.front()) >= 2) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
@@ -343,9 +343,9 @@ TEST(SweepCli, CtrlCStopsTheRunsLeavesTheDatabaseConsistentAndTheNextInvocationR
   // 130 when it was stopped in the middle; 0 if the last run had just finished.
   EXPECT_TRUE(code == 130 || code == 0) << code;
   // Runs the interruption cancelled are pending, not failed: nothing half-recorded.
-  EXPECT_EQ(query(stopped / "sweep.sqlite", "SELECT count(*) FROM runs WHERE status='failed'")
-                .front(),
-            "0");
+  EXPECT_EQ(
+      query(stopped / "sweep.sqlite", "SELECT count(*) FROM runs WHERE status='failed'").front(),
+      "0");
   EXPECT_EQ(query(stopped / "sweep.sqlite",
                   "SELECT count(*) FROM runs r WHERE status='ok' AND NOT EXISTS (SELECT 1 FROM "
                   "metrics m WHERE m.run_id = r.run_id)")
@@ -397,6 +397,39 @@ TEST(SweepCli, ShardsCollectedEqualOneProcessAndOtherSweepsAreRefused) {
   EXPECT_EQ(into.exit_code, 1) << into.output;
   EXPECT_NE(into.output.find("holds the runs of another expansion"), std::string::npos)
       << into.output;
+}
+
+TEST(SweepCli, WithTablesEachRunsFlightsAndPassengersAreStoredAndMergedFromShards) {
+  TempFolder folder("tables");
+  const fs::path one = folder.path() / "one", sharded = folder.path() / "sharded";
+  const fs::path file = folder.write("small.yaml", small_sweep(one, 2) + "tables: true\n");
+  ASSERT_EQ(vertisim("sweep " + file.string()).exit_code, 0);
+  // Every run's rows, keyed by its id: as many flights as the run's flights.flown metric.
+  const auto counts = query(one / "sweep.sqlite",
+                            "SELECT r.run_id, (SELECT count(*) FROM flights f WHERE f.run_id = "
+                            "r.run_id), CAST(m.value AS INTEGER), (SELECT count(*) FROM passengers "
+                            "p WHERE p.run_id = r.run_id) FROM runs r JOIN metrics m ON m.run_id "
+                            "= r.run_id AND m.metric = 'flights.flown' ORDER BY r.position");
+  ASSERT_EQ(counts.size(), 8u);
+  for (const auto& row : counts) {
+    std::vector<std::string> c;
+    std::stringstream s(row);
+    for (std::string x; std::getline(s, x, '|');) c.push_back(x);
+    ASSERT_EQ(c.size(), 4u) << row;
+    EXPECT_EQ(c[1], c[2]) << row;
+    EXPECT_GT(std::stoi(c[3]), 0) << row;
+  }
+  for (int k = 1; k <= 2; ++k)
+    ASSERT_EQ(vertisim("sweep " + file.string() + " --shard " + std::to_string(k) +
+                       "/2 --set output=" + sharded.string())
+                  .exit_code,
+              0);
+  ASSERT_EQ(
+      vertisim("sweep " + file.string() + " --collect --set output=" + sharded.string()).exit_code,
+      0);
+  const std::string rows = "SELECT * FROM flights ORDER BY run_id, flight";
+  EXPECT_EQ(query(sharded / "sweep.sqlite", rows), query(one / "sweep.sqlite", rows));
+  EXPECT_TRUE(fs::is_empty(one / "work")) << "the runs' folders are removed once recorded";
 }
 
 TEST(SweepCli, TheReportsStatisticsAreThoseOfTheDatabase) {

@@ -299,7 +299,7 @@ int sweep_command(const GlobalOptions& global, const SweepOptions& options) {
   const config::Scenario base = config::load_scenario(spec.scenario_file);
   const plugin::PluginCatalog catalog = open_catalog(HostOptions{global.plugin_paths, true}, &base);
   const SweepExpansion expansion = expand_sweep(spec, catalog);
-  const std::vector<sweep::SweepRun> mine =
+  std::vector<sweep::SweepRun> mine =
       shard.n ? shard_of(expansion.runs, shard.k, shard.n) : expansion.runs;
 
   if (options.dry_run) {
@@ -354,6 +354,12 @@ int sweep_command(const GlobalOptions& global, const SweepOptions& options) {
 
   if (options.backend == "slurm") return submit_to_slurm(global, options, spec, expansion, folders);
 
+  if (shard.n) {
+    // A shard leaves out what the main database already holds (a sweep begun locally and
+    // finished on a cluster runs nothing twice).
+    const std::set<std::string> in_main = sweep::SweepDatabase::completed_in(folders.database);
+    std::erase_if(mine, [&](const sweep::SweepRun& r) { return in_main.count(r.id) > 0; });
+  }
   const fs::path db_file = shard.n ? folders.shard_database(shard.k) : folders.database;
   sweep::SweepDatabase db(db_file, spec, expansion.runs, mine, VERTISIM_VERSION);
   const std::set<std::string> done = db.completed();

@@ -257,6 +257,27 @@ std::set<std::string> SweepDatabase::completed() const {
   return out;
 }
 
+std::set<std::string> SweepDatabase::completed_in(const fs::path& file) {
+  std::set<std::string> out;
+  if (!fs::is_regular_file(file)) return out;
+  sqlite3* db = nullptr;
+  if (sqlite3_open_v2(file.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
+    const std::string why = db ? sqlite3_errmsg(db) : "out of memory";
+    sqlite3_close(db);
+    throw std::runtime_error(file.string() + ": cannot open the sweep database: " + why);
+  }
+  sqlite3_busy_timeout(db, 10000);
+  try {
+    Statement s(db, "SELECT run_id FROM runs WHERE status='ok'", file);
+    while (s.next()) out.insert(s.text(0));
+  } catch (...) {
+    sqlite3_close(db);
+    throw;
+  }
+  sqlite3_close(db);
+  return out;
+}
+
 std::vector<std::pair<std::string, std::string>> SweepDatabase::failures() const {
   std::vector<std::pair<std::string, std::string>> out;
   Statement s(db_, "SELECT run_id, error FROM runs WHERE status='failed' ORDER BY position", file_);

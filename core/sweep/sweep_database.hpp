@@ -68,6 +68,9 @@ class SweepDatabase {
 
   // Ids of the runs whose status is ok.
   std::set<std::string> completed() const;
+  // The same of the sweep database `file` (read only; empty when it does not exist), for a
+  // shard that should not run again what the main database already has.
+  static std::set<std::string> completed_in(const std::filesystem::path& file);
   // Ids and errors of the runs whose status is failed.
   std::vector<std::pair<std::string, std::string>> failures() const;
 

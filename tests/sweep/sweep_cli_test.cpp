@@ -191,7 +191,7 @@ TEST(SweepCli, BadInputInTheSweepOrAnyRunStopsBeforeTheFirstRun) {
   // Two variants that run the same scenario would share their runs.
   const CliResult same =
       vertisim("sweep " + file.string() +
-               " --set 'variants.wait10={plugins.dispatch.params.max_wait: 5 min}'");
+               " --set 'variants.wait10={plugins.dispatch.params.charge_to: 90 %}'");
   EXPECT_EQ(same.exit_code, 2) << same.output;
   EXPECT_NE(same.output.find("run the same scenario"), std::string::npos) << same.output;
 }
@@ -378,6 +378,12 @@ TEST(SweepCli, ShardsCollectedEqualOneProcessAndOtherSweepsAreRefused) {
       0);
   EXPECT_EQ(results_of(sharded / "sweep.sqlite"), results_of(one / "sweep.sqlite"));
   EXPECT_EQ(query(sharded / "sweep.sqlite", "SELECT count(DISTINCT shard) FROM runs").front(), "3");
+
+  // A shard of a sweep whose main database has its runs already runs nothing again.
+  const CliResult again =
+      vertisim("sweep " + file.string() + " --shard 2/3 --set output=" + one.string());
+  EXPECT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_NE(again.output.find("small: 0 runs"), std::string::npos) << again.output;
 
   // A shard of another sweep (one more replication: another expansion) is refused, and the
   // database is left as it was.

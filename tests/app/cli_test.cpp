@@ -15,10 +15,13 @@
 #include <vector>
 
 #include "cli_runner.hpp"
+#include "temp_folder.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
+using test_support::read_file;
+using test_support::TempFolder;
 
 using Result = cli_support::CliResult;
 
@@ -28,37 +31,8 @@ Result vertisim(const std::string& arguments) {
 
 const std::string kDefaultScenario = std::string(VERTISIM_SOURCE_DIR) + "/scenarios/monterey.yaml";
 
-class TempFolder {
- public:
-  explicit TempFolder(const std::string& name)
-      : path_(fs::temp_directory_path() / ("vertisim-cli-" + name)) {
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempFolder() {
-    std::error_code ec;
-    fs::permissions(path_, fs::perms::owner_all, fs::perm_options::add, ec);
-    fs::remove_all(path_, ec);
-  }
-  const fs::path& path() const { return path_; }
-  fs::path write(const std::string& name, const std::string& text) const {
-    std::ofstream(path_ / name) << text;
-    return path_ / name;
-  }
-
- private:
-  fs::path path_;
-};
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::string default_scenario_text() {
-  return read(kDefaultScenario);
+  return read_file(kDefaultScenario);
 }
 
 TEST(Cli, HelpListsTheSubcommands) {
@@ -205,9 +179,9 @@ TEST(Cli, SameSeedGivesByteIdenticalOutputsAndAnotherSeedDoesNot) {
   ASSERT_EQ(vertisim("run " + kDefaultScenario + " -o " + a.string()).exit_code, 0);
   ASSERT_EQ(vertisim("run " + kDefaultScenario + " -o " + b.string()).exit_code, 0);
   ASSERT_EQ(vertisim("run " + kDefaultScenario + " --seed 7 -o " + c.string()).exit_code, 0);
-  EXPECT_EQ(read(a / "passengers.csv"), read(b / "passengers.csv"));
-  EXPECT_EQ(read(a / "flights.csv"), read(b / "flights.csv"));
-  EXPECT_NE(read(a / "passengers.csv"), read(c / "passengers.csv"));
+  EXPECT_EQ(read_file(a / "passengers.csv"), read_file(b / "passengers.csv"));
+  EXPECT_EQ(read_file(a / "flights.csv"), read_file(b / "flights.csv"));
+  EXPECT_NE(read_file(a / "passengers.csv"), read_file(c / "passengers.csv"));
 }
 
 TEST(Cli, UnwritableOutputFolderFailsWithoutLeavingFiles) {
@@ -381,7 +355,7 @@ TEST(Cli, TheFiveVertiportNetworkIsPlannedOptimallyAndFlownWithZeroSpill) {
   const std::string scz_line = plan.output.substr(scz, plan.output.find('\n', scz + 1) - scz);
   EXPECT_NE(scz_line.find(" 3/3 "), std::string::npos) << scz_line;
   EXPECT_NE(scz_line.find(" 6/6 "), std::string::npos) << scz_line;
-  const std::string summary = read(fs::path(plan_dir) / "plan_summary.json");
+  const std::string summary = read_file(fs::path(plan_dir) / "plan_summary.json");
   std::size_t pairs = 0;
   for (auto at = summary.find("\"from\": "); at != std::string::npos;
        at = summary.find("\"from\": ", at + 1))
@@ -425,7 +399,7 @@ TEST(Cli, CompareTabulatesHeuristicAndOptimizedSideBySide) {
   for (const char* row : {"on_demand", "optimized", "fleet", "empty (repositioning) flights",
                           "flight energy", "wait mean", "spill (unserved)", "delay vs plan p95"})
     EXPECT_NE(r.output.find(row), std::string::npos) << row << "\n" << r.output;
-  const std::string table = read(csv);
+  const std::string table = read_file(csv);
   EXPECT_EQ(table.rfind("metric,unit,on_demand,optimized\n", 0), 0u) << table;
   EXPECT_NE(table.find("\nfleet.size,1,32,"), std::string::npos) << table;
   EXPECT_NE(table.find("\npassengers.unserved,1,0,0\n"), std::string::npos) << table;
@@ -444,7 +418,7 @@ TEST(Cli, CompareListsEveryMetricThePoliciesReport) {
   const fs::path csv = folder.path() / "table.csv";
   const Result r = vertisim("compare " + kDefaultScenario + kCoarsePlan + " -o " + csv.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const std::string table = read(csv);
+  const std::string table = read_file(csv);
   std::size_t last = table.find("\nsimulation.wall_s,s,");
   ASSERT_NE(last, std::string::npos) << table;
   // dispatch.optimized's metrics() in its own order (plugins/dispatch/optimized/optimized.cpp).
@@ -482,7 +456,7 @@ TEST(Cli, CompareResetsTheParamsOfAPluginAVariantSwaps) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("plugins.dispatch.params start from its defaults"), std::string::npos)
       << r.output;
-  const std::string table = read(csv);
+  const std::string table = read_file(csv);
   EXPECT_EQ(table.rfind("metric,unit,heuristic,plan\nstatus,,ok,ok\n", 0), 0u) << table;
   EXPECT_NE(table.find("\nplan.flights.pending_at_end,1,,0\n"), std::string::npos) << table;
   EXPECT_NE(table.find("\npassengers.unserved,1,0,0\n"), std::string::npos) << table;
@@ -521,7 +495,7 @@ TEST(Cli, CompareRunsTheOtherVariantsWhenOneFails) {
   EXPECT_NE(r.output.find("\n  broken failed: " + reason), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("vertisim: error: 1 of 2 variants failed: broken"), std::string::npos)
       << r.output;
-  const std::string table = read(csv);
+  const std::string table = read_file(csv);
   EXPECT_EQ(table.rfind("metric,unit,broken,heuristic\nstatus,,\"failed: " + reason, 0), 0u)
       << table;
   EXPECT_NE(table.find("\",ok\n"), std::string::npos) << table;
@@ -638,7 +612,7 @@ TEST(Cli, CompareWithReplicationsGivesMeansAndPairedDifferencesOverTheSeeds) {
   for (const char* text :
        {"seeds 7..9 (3 replications", "  n (ok runs) ", "difference vs w5", "  flights ", " ± "})
     EXPECT_NE(r.output.find(text), std::string::npos) << text << "\n" << r.output;
-  const std::string table = read(csv);
+  const std::string table = read_file(csv);
   EXPECT_EQ(table.rfind("metric,unit,variant,n,mean,sd,ci_low,ci_high,diff_mean,diff_low,"
                         "diff_high,diff_excludes_zero\n",
                         0),
@@ -654,7 +628,7 @@ TEST(Cli, CompareWithReplicationsGivesMeansAndPairedDifferencesOverTheSeeds) {
     const Result s = vertisim("compare " + kDefaultScenario + kWaitVariants + " --seed " +
                               std::to_string(seed) + " -o " + one.string());
     ASSERT_EQ(s.exit_code, 0) << s.output;
-    const std::string t = read(one);
+    const std::string t = read_file(one);
     ASSERT_EQ(t.rfind("metric,unit,w5,w10\n", 0), 0u) << t;
     for (const char* m : metrics) {
       const auto f = csv_line(t, std::string(m) + ",");
@@ -709,7 +683,7 @@ TEST(Cli, CompareReplicationsOptionsAreChecked) {
   ASSERT_EQ(
       vertisim("compare " + kDefaultScenario + kWaitVariants + " -o " + plain.string()).exit_code,
       0);
-  const std::string a = read(one), b = read(plain);
+  const std::string a = read_file(one), b = read_file(plain);
   EXPECT_EQ(a.rfind("metric,unit,w5,w10\nstatus,,ok,ok\n", 0), 0u) << a;
   EXPECT_EQ(csv_line(a, "flights.flown,"), csv_line(b, "flights.flown,"));
 
@@ -746,7 +720,7 @@ TEST(Cli, CompareWithReplicationsCountsTheFailedRunsOfAVariant) {
   EXPECT_NE(r.output.find("\n  broken seed 2015 failed: "), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("vertisim: error: 2 of 6 runs failed: broken (2)"), std::string::npos)
       << r.output;
-  const std::string table = read(csv);
+  const std::string table = read_file(csv);
   const auto broken = csv_line(table, "flights.flown,1,broken,");
   ASSERT_EQ(broken.size(), 12u) << table;
   EXPECT_EQ(broken[3], "0") << table;

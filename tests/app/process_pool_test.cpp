@@ -21,6 +21,8 @@
 #include <thread>
 #include <vector>
 
+#include "temp_folder.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -31,23 +33,12 @@ using vertisim::app::ProcessOutcome;
 using vertisim::app::ProcessPool;
 using vertisim::app::ProcessResult;
 using Clock = std::chrono::steady_clock;
+using test_support::read_file;
 
-class TempDir {
- public:
-  TempDir() {
-    std::string pattern = (fs::temp_directory_path() / "vertisim-pool-XXXXXX").string();
-    if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
-    path_ = pattern;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  const fs::path& path() const { return path_; }
-  std::string operator/(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  fs::path path_;
+// A temporary folder whose `/` gives paths as strings, for shell command lines.
+struct TempDir : test_support::TempFolder {
+  TempDir() : TempFolder("pool") {}
+  std::string operator/(const std::string& name) const { return (path() / name).string(); }
 };
 
 ProcessJob sh(std::string id, std::string script, fs::path log = {}) {
@@ -56,13 +47,6 @@ ProcessJob sh(std::string id, std::string script, fs::path log = {}) {
   job.argv = {"/bin/sh", "-c", std::move(script)};
   job.log_file = std::move(log);
   return job;
-}
-
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 pid_t read_pid(const fs::path& path) {

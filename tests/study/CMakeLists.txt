@@ -9,7 +9,6 @@ pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
 add_executable(study_run_test study_run_test.cpp)
 target_link_libraries(study_run_test PRIVATE GTest::gtest_main PkgConfig::SQLITE3
   vertisim_planner_fleet_milp_impl vertisim_planning vertisim_config)
-target_include_directories(study_run_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/app)
 target_compile_definitions(study_run_test PRIVATE
   VERTISIM_CLI="$<TARGET_FILE:vertisim>"
   VERTISIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

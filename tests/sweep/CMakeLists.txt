@@ -28,7 +28,6 @@ set(sweep_test_plugin_dir "${CMAKE_CURRENT_BINARY_DIR}/test-plugins")
 vertisim_add_plugin(vertisim_test_crashing_wind SOURCES test_plugins/crashing_wind.cpp
   OUTPUT_DIRECTORY "${sweep_test_plugin_dir}" NO_INSTALL)
 add_executable(sweep_cli_test sweep_cli_test.cpp)
-target_include_directories(sweep_cli_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/app)
 target_link_libraries(sweep_cli_test PRIVATE GTest::gtest_main PkgConfig::SQLITE3)
 target_compile_definitions(sweep_cli_test PRIVATE
   VERTISIM_CLI="$<TARGET_FILE:vertisim>"

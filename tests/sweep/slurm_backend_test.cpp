@@ -18,35 +18,20 @@
 #include <string>
 #include <vector>
 
+#include "temp_folder.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 using namespace vertisim::app::slurm;
 using namespace std::chrono_literals;
+using test_support::read_file;
 
-class TempDir {
- public:
-  TempDir() {
-    std::string pattern = (fs::temp_directory_path() / "vertisim-slurm-XXXXXX").string();
-    if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
-    path_ = pattern;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
+// A temporary folder whose `/` gives paths as strings, for shell command lines.
+struct TempDir : test_support::TempFolder {
+  TempDir() : TempFolder("slurm") {}
+  std::string operator/(const std::string& name) const { return (path() / name).string(); }
 };
-
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 void write_file(const fs::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);

@@ -19,38 +19,20 @@
 #include <vector>
 
 #include "cli_runner.hpp"
+#include "temp_folder.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using cli_support::CliResult;
+using test_support::read_file;
+using test_support::TempFolder;
 
 const std::string kMonterey = std::string(VERTISIM_SOURCE_DIR) + "/scenarios/monterey.yaml";
 
 CliResult vertisim(const std::string& arguments) {
   return cli_support::run_cli(VERTISIM_CLI, arguments);
 }
-
-class TempFolder {
- public:
-  explicit TempFolder(const std::string& name)
-      : path_(fs::temp_directory_path() / ("vertisim-sweep-" + name)) {
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempFolder() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  const fs::path& path() const { return path_; }
-  fs::path write(const std::string& name, const std::string& text) const {
-    std::ofstream(path_ / name) << text;
-    return path_ / name;
-  }
-
- private:
-  fs::path path_;
-};
 
 // Rows of a query, each row its columns joined by '|'.
 std::vector<std::string> query(const fs::path& db_file, const std::string& sql,

@@ -16,35 +16,15 @@
 #include <string>
 #include <vector>
 
+#include "temp_folder.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
+using test_support::read_file;
+using test_support::TempFolder;
 using vertisim::sweep::SweepReportOptions;
 using vertisim::sweep::write_sweep_report;
-
-class TempFolder {
- public:
-  explicit TempFolder(const std::string& name)
-      : path_(fs::temp_directory_path() / ("vertisim-sweep-report-" + name)) {
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempFolder() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 void exec(sqlite3* db, const std::string& sql) {
   char* error = nullptr;
@@ -153,7 +133,7 @@ TEST(SweepReport, StatisticsAgainstHandComputedValues) {
   const TempFolder folder("statistics");
   make_sweep_database(folder.path() / "sweep.sqlite");
   write_sweep_report(folder.path() / "sweep.sqlite", folder.path() / "report", {});
-  const auto rows = rows_of(read(folder.path() / "report" / "statistics.csv"));
+  const auto rows = rows_of(read_file(folder.path() / "report" / "statistics.csv"));
   ASSERT_FALSE(rows.empty());
   EXPECT_EQ(rows[0], (std::vector<std::string>{"variant", "cell", "cell_label", "metric", "unit",
                                                "n", "mean", "sd", "ci_low", "ci_high"}));
@@ -205,7 +185,7 @@ TEST(SweepReport, PairedDifferencesAgainstHandComputedValues) {
   const TempFolder folder("differences");
   make_sweep_database(folder.path() / "sweep.sqlite");
   write_sweep_report(folder.path() / "sweep.sqlite", folder.path() / "report", {});
-  const auto rows = rows_of(read(folder.path() / "report" / "differences.csv"));
+  const auto rows = rows_of(read_file(folder.path() / "report" / "differences.csv"));
   ASSERT_EQ(rows.size(), 1u + 4u);  // b − a, 2 cells × 2 metrics
   EXPECT_EQ(rows[0],
             (std::vector<std::string>{"variant", "baseline", "cell", "metric", "n_pairs",
@@ -242,7 +222,7 @@ TEST(SweepReport, ReportTablesAndFailedRuns) {
   const TempFolder folder("report");
   make_sweep_database(folder.path() / "sweep.sqlite");
   write_sweep_report(folder.path() / "sweep.sqlite", folder.path() / "report", {});
-  const std::string md = read(folder.path() / "report" / "report.md");
+  const std::string md = read_file(folder.path() / "report" / "report.md");
   for (const char* text :
        {"# Sweep tiny\n", "- variants: a (baseline), b\n", "- cells: 2; seeds: 1–3\n",
         "- runs: 12 (11 ok, 1 failed, 0 pending)\n", "\n## wait [s]\n\n| cell | a | b |\n",
@@ -257,7 +237,7 @@ TEST(SweepReport, ReportTablesAndFailedRuns) {
   EXPECT_EQ(md.find("other"), std::string::npos) << md;
   EXPECT_LT(md.find("## wait"), md.find("## fleet")) << md;  // the order of the metrics key
   EXPECT_EQ(md.find("figures/"), std::string::npos) << md;   // none drawn
-  const std::string html = read(folder.path() / "report" / "report.html");
+  const std::string html = read_file(folder.path() / "report" / "report.html");
   for (const char* text :
        {"<!DOCTYPE html>", "<h2>wait [s]</h2>", "<th>a</th><th>b</th>",
         "<td class=\"n sig\">-4.000 ± 2.484 s *</td>", "<td class=\"n\">17.50 ± 31.77 s (n=2)</td>",
@@ -272,7 +252,7 @@ TEST(SweepReport, EveryMetricWhenTheSweepListsNone) {
   const TempFolder folder("all-metrics");
   make_sweep_database(folder.path() / "sweep.sqlite", "[]");
   write_sweep_report(folder.path() / "sweep.sqlite", folder.path() / "report", {});
-  const auto rows = rows_of(read(folder.path() / "report" / "statistics.csv"));
+  const auto rows = rows_of(read_file(folder.path() / "report" / "statistics.csv"));
   ASSERT_EQ(rows.size(), 1u + 12u);  // 2 variants × 2 cells × 3 metrics, by name
   EXPECT_EQ(rows[1][3], "fleet");
   EXPECT_EQ(rows[2][3], "other");
@@ -286,13 +266,13 @@ TEST(SweepReport, ByteIdenticalWhenWrittenTwice) {
   write_sweep_report(folder.path() / "sweep.sqlite", first, {});
   std::map<std::string, std::string> files;
   for (const char* f : {"statistics.csv", "differences.csv", "report.md", "report.html"})
-    files[f] = read(first / f);
+    files[f] = read_file(first / f);
   write_sweep_report(folder.path() / "sweep.sqlite", first, {});
   write_sweep_report(folder.path() / "sweep.sqlite", second, {});
   for (const auto& [name, text] : files) {
     EXPECT_FALSE(text.empty()) << name;
-    EXPECT_EQ(read(first / name), text) << name;
-    EXPECT_EQ(read(second / name), text) << name;
+    EXPECT_EQ(read_file(first / name), text) << name;
+    EXPECT_EQ(read_file(second / name), text) << name;
   }
 }
 
@@ -356,21 +336,21 @@ TEST(SweepReport, FiguresAreDrawnLinkedAndDeterministic) {
       const fs::path f = report / "figures" / (std::string(stem) + ext);
       ASSERT_TRUE(fs::exists(f)) << f;
       EXPECT_GT(fs::file_size(f), 1000u) << f;
-      figures[f.filename().string()] = read(f);
+      figures[f.filename().string()] = read_file(f);
     }
   EXPECT_FALSE(fs::exists(report / "figures" / "mean_other.png"));
-  const std::string html = read(report / "report.html");
+  const std::string html = read_file(report / "report.html");
   EXPECT_NE(html.find("<a href=\"figures/mean_wait.svg\"><img src=\"figures/mean_wait.png\""),
             std::string::npos)
       << html;
   EXPECT_NE(html.find("<img src=\"figures/seeds_fleet.png\""), std::string::npos) << html;
-  const std::string md = read(report / "report.md");
+  const std::string md = read_file(report / "report.md");
   EXPECT_NE(md.find("(figures/mean_wait.png)](figures/mean_wait.svg)"), std::string::npos) << md;
   const std::string html_once = html;
   write_sweep_report(folder.path() / "sweep.sqlite", report, options);
   for (const auto& [name, bytes] : figures)
-    EXPECT_EQ(read(report / "figures" / name), bytes) << name;
-  EXPECT_EQ(read(report / "report.html"), html_once);
+    EXPECT_EQ(read_file(report / "figures" / name), bytes) << name;
+  EXPECT_EQ(read_file(report / "report.html"), html_once);
 
   // A failing module is an error naming the command.
   options.figures_module = folder.path() / "no_such_module.py";

@@ -24,6 +24,14 @@ HostOptions host_options(const GlobalOptions& global) {
   return HostOptions{global.plugin_paths, true};
 }
 
+// `plugins` and `validate` check libraries: each is loaded in a child process first, so one
+// that crashes while loading is listed as refused instead of taking the command down.
+HostOptions probing_host_options(const GlobalOptions& global) {
+  HostOptions options = host_options(global);
+  options.probe_libraries = true;
+  return options;
+}
+
 void print_summary(const config::Scenario& s, const RunReport& r) {
   std::printf(
       "scenario %s (seed %llu): %zu vertiports, fleet %d, %zu passengers, %llu events in %.1f ms\n",
@@ -68,7 +76,7 @@ int run_command(const GlobalOptions& global, const ScenarioOptions& scenario_opt
 
 int validate_command(const GlobalOptions& global, const ScenarioOptions& scenario_options) {
   const config::Scenario scenario = load(scenario_options);
-  const plugin::PluginCatalog catalog = open_catalog(host_options(global), &scenario);
+  const plugin::PluginCatalog catalog = open_catalog(probing_host_options(global), &scenario);
   ScenarioPlugins plugins = load_plugins(catalog, scenario);
   const std::size_t passengers =
       generate_passengers(scenario, plugins).size();  // demand errors too
@@ -89,7 +97,7 @@ int plugins_command(const GlobalOptions& global, const std::string& scenario_fil
   std::optional<config::Scenario> scenario;
   if (!scenario_file.empty()) scenario = config::load_scenario(scenario_file);
   const plugin::PluginCatalog catalog =
-      open_catalog(host_options(global), scenario ? &*scenario : nullptr);
+      open_catalog(probing_host_options(global), scenario ? &*scenario : nullptr);
 
   std::printf("search path:\n");
   for (const auto& f : catalog.folders()) {

@@ -13,6 +13,7 @@
 #include <string_view>
 
 #include "app/commands.hpp"
+#include "plugin/plugin_activity.hpp"
 #include "vertisim/sdk/params.hpp"
 
 namespace {
@@ -48,6 +49,8 @@ int fail(int code, const std::string& message) {
 
 int main(int argc, char** argv) {
   using namespace vertisim::app;
+  // A plugin that crashes the process or calls exit() is named on the way out.
+  vertisim::plugin::install_fatal_reports();
   CLI::App cli{"VertiSim++: simulation-optimization of eVTOL vertiport networks under wind"};
   cli.require_subcommand(1);
   cli.fallthrough();  // global options may follow the subcommand too

@@ -43,6 +43,7 @@ std::vector<plugin::SearchFolder> search_path(const HostOptions& options,
 
 plugin::PluginCatalog open_catalog(const HostOptions& options, const config::Scenario* scenario) {
   plugin::PluginCatalog catalog;
+  catalog.set_probe_in_child(options.probe_libraries);
   catalog.scan(search_path(options, scenario));
   for (const auto& r : catalog.refusals())
     spdlog::debug("plugin library refused: {}: {}", r.library.string(), r.reason);

@@ -26,6 +26,7 @@ namespace vertisim::app {
 struct HostOptions {
   std::vector<std::filesystem::path> plugin_paths;  // --plugin-path, first in the search order
   bool read_environment = true;                     // honour VERTISIM_PLUGIN_PATH
+  bool probe_libraries = false;  // load each library in a child first (PluginCatalog::set_probe_in_child)
 };
 
 // The search path for a scenario (or none) and the catalog of every library found on it.

@@ -2,10 +2,16 @@
 
 #include <spdlog/spdlog.h>
 
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <boost/dll/shared_library.hpp>
 #include <boost/system/system_error.hpp>
+#include <chrono>
 #include <cstring>
+#include <thread>
 
 namespace vertisim::plugin {
 
@@ -99,6 +105,39 @@ std::string read_parameters(const sdk::PluginEntry& e, std::vector<ParamInfo>& o
   return {};
 }
 
+// Loads `file` in a child process and says what went wrong, "" when it loaded (or was refused
+// the normal way, which the parent then finds again).
+std::string probe_in_child(const std::filesystem::path& file) {
+  std::fflush(nullptr);
+  const pid_t pid = ::fork();
+  if (pid < 0) return "";  // cannot probe: load it in process as without probing
+  if (pid == 0) {
+    // The child: no output of its own, default signal actions, just the load.
+    for (int sig : {SIGSEGV, SIGBUS, SIGILL, SIGFPE, SIGABRT}) ::signal(sig, SIG_DFL);
+    spdlog::set_level(spdlog::level::off);
+    PluginCatalog probe;
+    probe.load_library(file);
+    ::_exit(0);
+  }
+  int status = 0;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (::waitpid(pid, &status, WNOHANG) == 0) {
+    if (std::chrono::steady_clock::now() > deadline) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, &status, 0);
+      return "hung for 10 s while loading (a static constructor or the manifest hook)";
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  if (WIFSIGNALED(status))
+    return "crashed while loading, killed by signal " + std::to_string(WTERMSIG(status)) + " (" +
+           strsignal(WTERMSIG(status)) + "): its static constructors or manifest hook";
+  if (WIFEXITED(status) && WEXITSTATUS(status) != 0)
+    return "ended the process with exit status " + std::to_string(WEXITSTATUS(status)) +
+           " while loading: its static constructors or manifest hook";
+  return "";
+}
+
 }  // namespace
 
 void rethrow_as_plugin_error(std::string_view plugin, std::string_view instance,
@@ -146,6 +185,12 @@ void PluginCatalog::scan(const std::vector<SearchFolder>& folders) {
         shadowed_.push_back(file);
         continue;
       }
+      if (probe_) {
+        if (std::string why = probe_in_child(file); !why.empty()) {
+          refuse(file, why);
+          continue;
+        }
+      }
       load_library(file);
     }
   }
@@ -157,6 +202,8 @@ void PluginCatalog::refuse(const std::filesystem::path& file, std::string reason
 }
 
 bool PluginCatalog::load_library(const std::filesystem::path& file) {
+  const std::string path = file.string();
+  const PluginActivity activity(path, "", "loading");  // named if its constructors crash
   boost::dll::shared_library library;
   try {
     library.load(boost::dll::fs::path(file.string()),

@@ -16,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include "plugin/plugin_activity.hpp"
 #include "plugin/search_path.hpp"
 #include "vertisim/sdk/plugin.hpp"
 
@@ -129,6 +130,12 @@ class PluginCatalog {
   void scan(const std::vector<SearchFolder>& folders);
   // Loads one library file. Returns false, and records why, when the library is refused.
   bool load_library(const std::filesystem::path& file);
+  // With probing on, scan() first loads each library in a child process (fork, load, read the
+  // manifest, exit): a library that crashes or ends the process while it loads (in a static
+  // constructor or its manifest hook) or hangs for more than 10 s is refused with what
+  // happened, instead of taking the host down. Costs a fork per library: `vertisim plugins`
+  // and `validate` probe, runs do not.
+  void set_probe_in_child(bool probe) { probe_ = probe; }
 
   const std::vector<PluginInfo>& plugins() const { return plugins_; }
   const std::vector<Refusal>& refusals() const { return refusals_; }
@@ -167,6 +174,7 @@ class PluginCatalog {
   std::vector<std::filesystem::path> shadowed_;
   std::vector<SearchFolder> folders_;
   std::vector<std::string> loaded_file_names_;
+  bool probe_ = false;
 };
 
 // ------------------------------------------------------------------ implementation details
@@ -177,6 +185,7 @@ class PluginCatalog {
 template <class Body>
 decltype(auto) guarded_call(std::string_view plugin, std::string_view instance,
                             std::string_view operation, Body&& body) {
+  const PluginActivity activity(plugin, instance, operation);  // named if the plugin crashes
   try {
     return body();
   } catch (...) {

@@ -1,7 +1,7 @@
 # Loader tests run against real libraries: one good test library and one deliberately broken
 # library per way a plugin can be malformed, each in a folder of its own.
 set(test_plugin_root "${CMAKE_CURRENT_BINARY_DIR}/test-plugins")
-foreach(case good declared bad_declaration wrong_abi wrong_manifest_size wrong_entry_size missing_symbol duplicate_name duplicate_within wrong_prefix)
+foreach(case good declared bad_declaration crash_on_load wrong_abi wrong_manifest_size wrong_entry_size missing_symbol duplicate_name duplicate_within wrong_prefix)
   vertisim_add_plugin(vertisim_test_${case} SOURCES test_plugins/${case}.cpp
     OUTPUT_DIRECTORY "${test_plugin_root}/${case}" NO_INSTALL)
   list(APPEND test_plugin_targets vertisim_test_${case})

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <csignal>
+#include <cstdlib>
 #include <fstream>
 
 #include "vertisim/sdk/charger_model.hpp"
@@ -358,6 +360,56 @@ TEST(Catalog, RefusesAMalformedDeclaration) {
   EXPECT_NE(reason.find("plugin 'wind.twice_declared' declares parameter 'speed' twice"),
             std::string::npos)
       << reason;
+}
+
+// A library whose static constructor crashes: probed in a child process it is refused with the
+// signal, and the host goes on (without probing, loading it would end this test process).
+TEST(Catalog, ProbingInAChildRefusesALibraryThatCrashesWhileLoading) {
+  PluginCatalog catalog;
+  catalog.set_probe_in_child(true);
+  catalog.scan({{case_folder("crash_on_load"), "test"}, {case_folder("good"), "test"}});
+  ASSERT_EQ(catalog.refusals().size(), 1u);
+  EXPECT_NE(catalog.refusals()[0].reason.find("crashed while loading, killed by signal 11"),
+            std::string::npos)
+      << catalog.refusals()[0].reason;
+  EXPECT_EQ(
+      catalog.refusals()[0].library.filename().string().find("crash_on_load") != std::string::npos,
+      true);
+  EXPECT_NE(catalog.find("wind.test"), nullptr) << "the other folders are still scanned";
+}
+
+// A crash inside a guarded call names the plugin, its instance and the call on stderr before
+// the signal ends the process, and exit() called by a plugin becomes exit status 70.
+TEST(CatalogDeathTest, ACrashInAPluginCallNamesThePluginAndTheCall) {
+  EXPECT_EXIT(
+      {
+        install_fatal_reports();
+        guarded_call("wind.test", "plugins.wind", "wind", [] { std::raise(SIGSEGV); });
+      },
+      ::testing::KilledBySignal(SIGSEGV),
+      "vertisim: fatal: signal 11 \\(segmentation fault\\) in plugin wind.test \\(plugins.wind\\) "
+      "during wind");
+  EXPECT_EXIT(
+      {
+        install_fatal_reports();
+        guarded_call("dispatch.test", "plugins.dispatch", "on_event", [] { std::abort(); });
+      },
+      ::testing::KilledBySignal(SIGABRT),
+      "signal 6 \\(aborted\\) in plugin dispatch.test \\(plugins.dispatch\\) during on_event");
+  EXPECT_EXIT(
+      {
+        install_fatal_reports();
+        guarded_call("wind.test", "plugins.wind", "wind", [] { std::exit(0); });
+      },
+      ::testing::ExitedWithCode(kPluginExitStatus),
+      "vertisim: fatal: plugin wind.test \\(plugins.wind\\) during wind called exit\\(\\)");
+  // Outside plugin code, exit() is an ordinary exit.
+  EXPECT_EXIT(
+      {
+        install_fatal_reports();
+        std::exit(3);
+      },
+      ::testing::ExitedWithCode(3), "");
 }
 
 }  // namespace

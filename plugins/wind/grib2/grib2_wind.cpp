@@ -114,6 +114,20 @@ windfield::WindField read_grib2_wind(const Grib2Options& opt) {
       if (m.get_string("typeOfLevel") != opt.level_type) continue;
       if (m.get_long_or("level", -1) != opt.level) continue;
 
+      // ecCodes works out the validity time by stepping through the forecast time, which takes
+      // minutes for a hostile one: only the units of WMO code table 4.4, at most ten years ahead.
+      {
+        const long unit = m.get_long_or("indicatorOfUnitOfTimeRange", 1);
+        const long forecast = m.get_long_or("forecastTime", 0);
+        const std::map<long, double> unit_s = {
+            {0, 60.0},          {1, 3600.0},        {2, 86400.0},        {3, 2.6e6},
+            {4, 3.2e7},         {5, 3.2e8},         {6, 9.5e8},          {7, 3.2e9},
+            {10, 3.0 * 3600.0}, {11, 6.0 * 3600.0}, {12, 12.0 * 3600.0}, {13, 1.0}};
+        const auto u = unit_s.find(unit);
+        if (u == unit_s.end() || std::abs(static_cast<double>(forecast)) * u->second > 3.2e8)
+          m.fail("forecast time " + std::to_string(forecast) + " in unit " + std::to_string(unit) +
+                 " (code table 4.4) is not a time up to ten years ahead");
+      }
       const long date = m.get_long("validityDate");
       const long hhmm = m.get_long("validityTime");
       const long long day = sdk::days_from_civil(date / 10000, static_cast<int>(date / 100 % 100),
@@ -128,6 +142,14 @@ windfield::WindField read_grib2_wind(const Grib2Options& opt) {
       std::size_t count = 0;
       if (codes_get_size(m.handle.get(), "values", &count) != CODES_SUCCESS || count == 0)
         m.fail("no values");
+      // ecCodes' grid iterator allocates by the grid's own Ni x Nj, not by the values, and aborts
+      // the process when that allocation fails: refuse dimensions that do not match the values.
+      int missing_err = 0;
+      const long ni = m.get_long_or("Ni", -1), nj = m.get_long_or("Nj", -1);
+      if (ni >= 0 && nj >= 0 && !codes_is_missing(m.handle.get(), "Ni", &missing_err) &&
+          static_cast<unsigned long long>(ni) * static_cast<unsigned long long>(nj) != count)
+        m.fail("the grid's " + std::to_string(ni) + " x " + std::to_string(nj) +
+               " points do not match its " + std::to_string(count) + " values");
       std::vector<double> lats(count), lons(count), values(count);
       const int gerr = codes_grib_get_data(m.handle.get(), lats.data(), lons.data(), values.data());
       if (gerr != CODES_SUCCESS)
@@ -140,6 +162,10 @@ windfield::WindField read_grib2_wind(const Grib2Options& opt) {
       }
       for (double v : values) {
         if (!std::isfinite(v)) m.fail("non-finite wind value");
+      }
+      for (std::size_t i = 0; i < count; ++i) {  // e.g. a projection with impossible parameters
+        if (!std::isfinite(lats[i]) || !std::isfinite(lons[i]))
+          m.fail("non-finite coordinates at grid point " + std::to_string(i));
       }
       for (double& lon : lons) lon = normalize_lon(lon);
 

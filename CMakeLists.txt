@@ -28,6 +28,7 @@ find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+include(cmake/Sanitizers.cmake)
 
 include(cmake/VertisimPlugin.cmake)
 
@@ -41,6 +42,9 @@ if(vertisim_shipped_plugins)
   add_dependencies(vertisim_all_plugins ${vertisim_shipped_plugins})
 endif()
 
+if(VERTISIM_FUZZ)
+  add_subdirectory(tests/fuzz)  # the libFuzzer targets alone (cmake/Sanitizers.cmake)
+endif()
 if(VERTISIM_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

@@ -17,6 +17,10 @@ packages=(
   # The Slurm backend of `vertisim sweep` and its integration test (tests/sweep/slurm_cluster.sh
   # brings up a single-node cluster with its own config, munge key and daemons under a folder).
   slurmctld slurmd slurm-client munge iproute2
+  # The fuzz targets (scripts/fuzz.sh): clang 14 with its libFuzzer and sanitizer runtimes, and
+  # llvm-symbolizer for readable reports. (The sanitizer suite, scripts/test-sanitizers.sh,
+  # builds with g++ and its libasan/libubsan, which build-essential brings.)
+  clang-14 libclang-rt-14-dev llvm-14
 )
 
 missing=()

@@ -15,6 +15,12 @@ target_include_directories(vertisim_sdk PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(vertisim_sdk PUBLIC cxx_std_20)
 set_target_properties(vertisim_sdk PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME sdk)
+# A sanitized SDK (cmake/Sanitizers.cmake) passes its flags on to whatever links it, in this tree
+# and through the installed package: an instrumented library needs an instrumented link.
+if(VERTISIM_SANITIZER_FLAGS)
+  target_compile_options(vertisim_sdk INTERFACE ${VERTISIM_SANITIZER_FLAGS})
+  target_link_options(vertisim_sdk INTERFACE "-fsanitize=${VERTISIM_SANITIZE}")
+endif()
 
 install(TARGETS vertisim_sdk EXPORT vertisimTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

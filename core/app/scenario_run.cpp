@@ -14,6 +14,7 @@
 #include "network/flight_demand.hpp"
 #include "planning/plan_file.hpp"
 #include "planning/planning_inputs.hpp"
+#include "plugin/guarded_models.hpp"
 #include "plugin/host_log.hpp"
 
 namespace vertisim::app {
@@ -227,10 +228,12 @@ sdk::PlanningInputs planning_inputs(const config::Scenario& scenario, ScenarioPl
   std::vector<int> demand = network::aggregate_flight_demand(
       passengers, static_cast<int>(scenario.network.vertiports.size()), grid.steps, grid.step_s,
       spec.seats, scenario.planning.max_wait_s);
+  const plugin::GuardedWind wind(*plugins.wind, plugins.wind.name(), plugins.wind.instance());
+  const plugin::GuardedAircraft aircraft(plugins.aircraft);
   std::optional<network::EngineFlights> engine;
   if (!flights_given)
-    engine.emplace(scenario.network, read_profile(scenario.flight_profile), *plugins.wind,
-                   *plugins.aircraft, plugins.wind.name() + " or " + plugins.aircraft.name());
+    engine.emplace(scenario.network, read_profile(scenario.flight_profile), wind, aircraft,
+                   plugins.wind.name() + " or " + plugins.aircraft.name());
   const planning::FlightFn flights =
       flights_given ? flights_given : [&](int o, int d, int seats, double departure_s) {
         return engine->leg(o, d, seats, departure_s).estimate();
@@ -354,12 +357,17 @@ RunReport run_scenario(const config::Scenario& scenario, ScenarioPlugins& plugin
       }
     }
     const flight::ProfileSpec profile = read_profile(scenario.flight_profile);
-    network::EngineFlights flights(scenario.network, profile, wind, *plugins.aircraft,
+    // The domain layer sees the plugins through their SDK interfaces, each call guarded so
+    // that an exception names the plugin.
+    const plugin::GuardedWind guarded_wind(wind, plugins.wind.name(), plugins.wind.instance());
+    const plugin::GuardedAircraft guarded_aircraft(plugins.aircraft);
+    plugin::GuardedDispatch dispatch(plugins.dispatch);
+    const plugin::GuardedCharger charger(plugins.charger);
+    network::EngineFlights flights(scenario.network, profile, guarded_wind, guarded_aircraft,
                                    plugins.wind.name() + " or " + plugins.aircraft.name());
     inputs.airspace.waypoint_spacing_m = profile.waypoint_spacing_m;
-    network::DaySimulation day(std::move(inputs), *plugins.dispatch, plugins.dispatch.name(),
-                               *plugins.charger, plugins.charger.name(), flights.calculator(),
-                               outputs ? &fan_out : nullptr);
+    network::DaySimulation day(std::move(inputs), dispatch, charger, flights.calculator(),
+                               outputs ? &fan_out : nullptr, &plugin::rethrow_with_context);
     const auto t0 = std::chrono::steady_clock::now();
     network::DayResult result = day.run();
     report.simulate_wall_s =

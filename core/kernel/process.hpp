@@ -9,7 +9,8 @@
 //     fato.release();
 //   }
 //   ...
-//   spawn(sim, landing(sim, fato, to_ticks(45.0)));
+//   spawn(sim, landing(sim, fato, to_ticks(45.0)));   // runs as an event at sim.now()
+//   start(landing(sim, fato, to_ticks(45.0)));        // runs now, inside the caller
 //
 // Every suspension is an ordinary kernel event (a CoroutineResumer callable), so processes obey
 // the kernel's (time, priority, sequence) ordering and mix freely with plain callbacks.
@@ -71,6 +72,15 @@ class Process {
 template <class Sim>
 EventId spawn(Sim& sim, Process process, std::int32_t priority = 0) {
   return sim.schedule_in(0, CoroutineResumer(process.release()), priority);
+}
+
+/// Starts process inside the caller: its body runs now, up to its first co_await, before start()
+/// returns; no event is scheduled for it. For a process whose first steps the caller must see at
+/// once (a command that changes an aircraft's state within the policy's call), or that continues
+/// another process in the same event. An exception from that first part propagates to the caller
+/// and destroys the process.
+inline void start(Process process) {
+  CoroutineResumer(process.release())();
 }
 
 }  // namespace vertisim::kernel

@@ -4,7 +4,6 @@
 #include <stdexcept>
 
 #include "flight/atmosphere.hpp"
-#include "plugin/catalog.hpp"
 
 namespace vertisim::network {
 
@@ -19,7 +18,7 @@ EngineFlights::EngineFlights(const sdk::NetworkInfo& network, const flight::Prof
       quantum_s_(time_quantum_s) {
   if (!std::isfinite(quantum_s_) || quantum_s_ < 0.0)
     throw std::invalid_argument("EngineFlights: time quantum must be a finite time >= 0");
-  guarded([&] { spec_ = aircraft_.spec(); });
+  spec_ = aircraft_.spec();
   fix_density_ = flight::isa_density(profile_.hover_fix_agl_m());
   for (const auto& v : network.vertiports) positions_.push_back(v.position);
   plans_.resize(n_ * n_);
@@ -36,15 +35,6 @@ EngineFlights::EngineFlights(const sdk::NetworkInfo& network, const flight::Prof
                                  e.what());
       }
     }
-  }
-}
-
-template <class Body>
-void EngineFlights::guarded(Body&& body) const {
-  if (label_.empty()) {
-    body();
-  } else {
-    plugin::guarded_call(label_, "", "a flight", body);
   }
 }
 
@@ -75,7 +65,7 @@ FlightLeg EngineFlights::leg(int origin, int destination, int passengers, double
   conditions.passengers = passengers;
   conditions.initial_soc = 1.0;
   const flight::FlightPlan& p = plan(origin, destination);
-  guarded([&] { flight::fly(p, conditions, wind_, aircraft_, scratch_); });
+  flight::fly(p, conditions, wind_, aircraft_, scratch_);
   ++runs_;
   FlightLeg leg;
   leg.duration_s = scratch_.duration_s;
@@ -92,18 +82,15 @@ FlightLeg EngineFlights::leg(int origin, int destination, int passengers, double
 }
 
 double EngineFlights::hold_power_w(int vertiport, int passengers, double time_s) const {
-  double power = 0.0;
-  guarded([&] {
-    const sdk::WindVector w = wind_.wind(
-        {positions_[static_cast<std::size_t>(vertiport)], profile_.hover_fix_agl_m(), time_s});
-    sdk::PowerQuery q;
-    q.phase = sdk::FlightPhase::hold;
-    q.mass_kg = spec_.empty_mass_kg + passengers * spec_.passenger_mass_kg;
-    q.true_airspeed_mps = std::hypot(w.east, w.north);
-    q.vertical_speed_mps = 0.0;
-    q.air_density_kgpm3 = fix_density_;
-    power = aircraft_.power_w(q);
-  });
+  const sdk::WindVector w = wind_.wind(
+      {positions_[static_cast<std::size_t>(vertiport)], profile_.hover_fix_agl_m(), time_s});
+  sdk::PowerQuery q;
+  q.phase = sdk::FlightPhase::hold;
+  q.mass_kg = spec_.empty_mass_kg + passengers * spec_.passenger_mass_kg;
+  q.true_airspeed_mps = std::hypot(w.east, w.north);
+  q.vertical_speed_mps = 0.0;
+  q.air_density_kgpm3 = fix_density_;
+  const double power = aircraft_.power_w(q);
   if (!std::isfinite(power) || power < 0.0) {
     throw std::runtime_error("aircraft model returned hold power " + std::to_string(power) + " W" +
                              (label_.empty() ? std::string() : " (" + label_ + ")"));

@@ -12,8 +12,10 @@
 // hover fix (the profile's hover-climb height above the vertiport, ISA density there) with a
 // true airspeed equal to the wind speed at the fix at that time.
 //
-// Errors: an exception of the wind or aircraft model becomes a plugin::PluginError naming
-// `models_label` (e.g. "wind.constant or aircraft.lift_cruise") when it is not empty.
+// Errors: exceptions of the wind and aircraft models propagate (the app hands in plugins
+// wrapped so that their exceptions name them); a hold power the aircraft model returns negative
+// or NaN is a std::runtime_error naming `models_label` (e.g. "wind.constant or
+// aircraft.lift_cruise") when it is not empty.
 
 #include <cstdint>
 #include <memory>
@@ -47,9 +49,6 @@ class EngineFlights {
   std::uint64_t cache_hits() const { return hits_; }
 
  private:
-  template <class Body>
-  void guarded(Body&& body) const;
-
   std::size_t n_ = 0;
   std::vector<sdk::GeoPoint> positions_;
   flight::ProfileSpec profile_;

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <numeric>
 
-#include "network/day_simulation.hpp"
+#include "network/day_state.hpp"
 #include "vertisim/sdk/statistics.hpp"
 
 namespace vertisim::network {
@@ -25,7 +25,8 @@ SampleStats sample_stats(std::vector<double> v) {
   return s;
 }
 
-sdk::RunSummary DaySimulation::summarize() const {
+sdk::RunSummary summarize(const DayState& day) {
+  const DayCounters& count = day.counters;
   sdk::RunSummary s;
   auto metric = [&](std::string name, double value, std::string unit) {
     s.metrics.push_back({std::move(name), value, std::move(unit)});
@@ -38,12 +39,12 @@ sdk::RunSummary DaySimulation::summarize() const {
     metric(name + ".max", st.max, unit);
   };
   const double kwh = 3.6e6;
-  const double end_s = now_s();
+  const double end_s = day.now_s();
 
   // Passengers.
   std::vector<double> waits, trips, flights, boarding;
   std::size_t waiting_end = 0, on_board_end = 0, outside = 0;
-  for (const auto& p : passengers_) {
+  for (const auto& p : day.passengers) {
     switch (p.status) {
       case PassengerStatus::expected: ++outside; break;
       case PassengerStatus::waiting: ++waiting_end; break;
@@ -57,7 +58,7 @@ sdk::RunSummary DaySimulation::summarize() const {
     }
   }
   const auto delivered = static_cast<double>(waits.size());
-  metric("passengers.arrived", static_cast<double>(passengers_arrived_), "1");
+  metric("passengers.arrived", static_cast<double>(count.passengers_arrived), "1");
   metric("passengers.delivered", delivered, "1");
   metric("passengers.unserved", static_cast<double>(waiting_end + on_board_end), "1");
   metric("passengers.waiting_at_end", static_cast<double>(waiting_end), "1");
@@ -69,57 +70,62 @@ sdk::RunSummary DaySimulation::summarize() const {
   metric("passengers.flight_s.mean", sample_stats(flights).mean, "s");
 
   // Flights.
-  const auto completed = static_cast<double>(flights_completed_);
-  const int seats = inputs_.aircraft.seats;
-  metric("fleet.size", static_cast<double>(aircraft_.size()), "1");
+  const auto completed = static_cast<double>(count.flights_completed);
+  const int seats = day.inputs.aircraft.seats;
+  metric("fleet.size", static_cast<double>(day.aircraft.size()), "1");
   metric("flights.flown", completed, "1");
-  metric("flights.started", static_cast<double>(flights_started_), "1");
-  metric("flights.in_progress_at_end", static_cast<double>(flights_started_ - flights_completed_),
-         "1");
-  metric("flights.repositioning", static_cast<double>(repositioning_flights_), "1");
-  metric("flights.empty", static_cast<double>(empty_flights_), "1");
+  metric("flights.started", static_cast<double>(count.flights_started), "1");
+  metric("flights.in_progress_at_end",
+         static_cast<double>(count.flights_started - count.flights_completed), "1");
+  metric("flights.repositioning", static_cast<double>(count.repositioning_flights), "1");
+  metric("flights.empty", static_cast<double>(count.empty_flights), "1");
   metric("flights.mean_passengers",
-         completed > 0 ? static_cast<double>(passengers_flown_) / completed : 0.0, "1");
+         completed > 0 ? static_cast<double>(count.passengers_flown) / completed : 0.0, "1");
   metric("flights.load_factor",
-         completed > 0 && seats > 0 ? static_cast<double>(passengers_flown_) / (completed * seats)
-                                    : 0.0,
+         completed > 0 && seats > 0
+             ? static_cast<double>(count.passengers_flown) / (completed * seats)
+             : 0.0,
          "1");
-  metric("flights.mean_duration_s", completed > 0 ? flight_time_s_ / completed : 0.0, "s");
+  metric("flights.mean_duration_s", completed > 0 ? count.flight_time_s / completed : 0.0, "s");
 
   // Energy.
-  metric("energy.flight_kwh", flight_energy_j_ / kwh, "kWh");
-  metric("energy.per_flight_kwh.mean", completed > 0 ? flight_energy_j_ / kwh / completed : 0.0,
-         "kWh");
-  metric("energy.per_flight_kwh.max", max_flight_energy_j_ / kwh, "kWh");
+  metric("energy.flight_kwh", count.flight_energy_j / kwh, "kWh");
+  metric("energy.per_flight_kwh.mean",
+         completed > 0 ? count.flight_energy_j / kwh / completed : 0.0, "kWh");
+  metric("energy.per_flight_kwh.max", count.max_flight_energy_j / kwh, "kWh");
   for (std::size_t k = 0; k < kPhases; ++k) {
     metric(std::string("energy.phase.") + sdk::to_string(flight::kProfilePhases[k]) + "_kwh",
-           phase_energy_j_[k] / kwh, "kWh");
+           count.phase_energy_j[k] / kwh, "kWh");
   }
-  metric("energy.phase.hold_kwh", hold_energy_j_ / kwh, "kWh");
-  metric("energy.phase.airspace_delay_kwh", delay_energy_j_ / kwh, "kWh");
-  metric("energy.charged_kwh", charged_energy_j_ / kwh, "kWh");
-  metric("charging.sessions", static_cast<double>(charge_sessions_), "1");
+  metric("energy.phase.hold_kwh", count.hold_energy_j / kwh, "kWh");
+  metric("energy.phase.airspace_delay_kwh", count.delay_energy_j / kwh, "kWh");
+  metric("energy.charged_kwh", count.charged_energy_j / kwh, "kWh");
+  metric("charging.sessions", static_cast<double>(count.charge_sessions), "1");
   metric("charging.mean_wait_s",
-         charge_sessions_ > 0 ? charge_wait_s_ / static_cast<double>(charge_sessions_) : 0.0, "s");
+         count.charge_sessions > 0
+             ? count.charge_wait_s / static_cast<double>(count.charge_sessions)
+             : 0.0,
+         "s");
 
   // Holding and airspace.
-  metric("holding.count", static_cast<double>(holds_), "1");
-  metric("holding.total_s", hold_s_, "s");
-  metric("holding.mean_s", holds_ > 0 ? hold_s_ / static_cast<double>(holds_) : 0.0, "s");
-  metric("holding.max_s", max_hold_s_, "s");
-  metric("airspace.delayed_flights", static_cast<double>(airspace_.delayed_flights()), "1");
-  metric("airspace.total_delay_s", airspace_.total_delay_s(), "s");
-  metric("airspace.max_delay_s", airspace_.max_delay_s(), "s");
+  metric("holding.count", static_cast<double>(count.holds), "1");
+  metric("holding.total_s", count.hold_s, "s");
+  metric("holding.mean_s", count.holds > 0 ? count.hold_s / static_cast<double>(count.holds) : 0.0,
+         "s");
+  metric("holding.max_s", count.max_hold_s, "s");
+  metric("airspace.delayed_flights", static_cast<double>(day.airspace.delayed_flights()), "1");
+  metric("airspace.total_delay_s", day.airspace.total_delay_s(), "s");
+  metric("airspace.max_delay_s", day.airspace.max_delay_s(), "s");
 
   // Aircraft.
-  metric("aircraft.min_soc", min_soc_seen_, "1");
-  metric("aircraft.reserve_violations", static_cast<double>(reserve_violations_), "1");
-  metric("aircraft.soc_below_zero", static_cast<double>(negative_soc_events_), "1");
+  metric("aircraft.min_soc", count.min_soc_seen, "1");
+  metric("aircraft.reserve_violations", static_cast<double>(count.reserve_violations), "1");
+  metric("aircraft.soc_below_zero", static_cast<double>(count.negative_soc_events), "1");
   std::array<double, kActivities> total{};
-  for (const auto& a : aircraft_) {
+  for (const auto& a : day.aircraft) {
     for (std::size_t k = 0; k < kActivities; ++k) total[k] += a.time_s[k];
   }
-  const double fleet_time = end_s * static_cast<double>(aircraft_.size());
+  const double fleet_time = end_s * static_cast<double>(day.aircraft.size());
   const auto share = [&](Activity x) {
     return fleet_time > 0 ? total[static_cast<std::size_t>(x)] / fleet_time : 0.0;
   };
@@ -133,14 +139,14 @@ sdk::RunSummary DaySimulation::summarize() const {
   }
 
   // Dispatch.
-  metric("dispatch.commands.fly", static_cast<double>(commands_fly_), "1");
-  metric("dispatch.commands.charge", static_cast<double>(commands_charge_), "1");
-  metric("dispatch.rejected_commands", static_cast<double>(rejected_commands_), "1");
+  metric("dispatch.commands.fly", static_cast<double>(count.commands_fly), "1");
+  metric("dispatch.commands.charge", static_cast<double>(count.commands_charge), "1");
+  metric("dispatch.rejected_commands", static_cast<double>(count.rejected_commands), "1");
 
   // Vertiports.
-  for (std::size_t v = 0; v < vertiports_.size(); ++v) {
-    const Vertiport& port = vertiports_[v];
-    const std::string p = "vertiport." + inputs_.network.vertiports[v].id + ".";
+  for (std::size_t v = 0; v < day.vertiports.size(); ++v) {
+    const Vertiport& port = day.vertiports[v];
+    const std::string p = "vertiport." + day.inputs.network.vertiports[v].id + ".";
     metric(p + "departures", static_cast<double>(port.departures), "1");
     metric(p + "arrivals", static_cast<double>(port.arrivals), "1");
     metric(p + "passengers_departed", static_cast<double>(port.passengers_departed), "1");
@@ -151,19 +157,19 @@ sdk::RunSummary DaySimulation::summarize() const {
                : static_cast<double>(*std::max_element(port.movements_per_hour.begin(),
                                                        port.movements_per_hour.end())),
            "1");
-    metric(p + "fato_utilization", port.fato->utilization(sim_.now()), "1");
+    metric(p + "fato_utilization", port.fato->utilization(day.sim.now()), "1");
     metric(p + "fato_mean_wait_s", port.fato->mean_wait_s(), "s");
     metric(
         p + "departure_wait_s.mean",
         port.departures > 0 ? port.departure_queue_s / static_cast<double>(port.departures) : 0.0,
         "s");
-    metric(p + "pad_utilization", port.pads ? port.pads->utilization(sim_.now()) : 0.0, "1");
-    metric(p + "charger_utilization", port.chargers ? port.chargers->utilization(sim_.now()) : 0.0,
-           "1");
+    metric(p + "pad_utilization", port.pads ? port.pads->utilization(day.sim.now()) : 0.0, "1");
+    metric(p + "charger_utilization",
+           port.chargers ? port.chargers->utilization(day.sim.now()) : 0.0, "1");
     metric(p + "holds", static_cast<double>(port.holds), "1");
     metric(p + "hold_s", port.hold_s, "s");
   }
-  metric("simulation.events", static_cast<double>(sim_.executed()), "1");
+  metric("simulation.events", static_cast<double>(day.sim.executed()), "1");
   return s;
 }
 

@@ -1,5 +1,5 @@
 # The plugin host: search path, Boost.DLL loading with the ABI handshake, plugin instances.
-add_library(vertisim_plugin STATIC catalog.cpp plugin_activity.cpp host_log.cpp search_path.cpp)
+add_library(vertisim_plugin STATIC catalog.cpp plugin_activity.cpp guarded_models.cpp host_log.cpp search_path.cpp)
 target_include_directories(vertisim_plugin PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(vertisim_plugin PUBLIC vertisim_sdk spdlog::spdlog PRIVATE Boost::filesystem ${CMAKE_DL_LIBS})
 

@@ -170,13 +170,11 @@ void run_days(benchmark::State& state, Setup& s, network::RecordSink* sink, bool
     if (buffer) buffer->clear();
     plugins::OnDemandDispatch policy;
     if (warm) {
-      network::DaySimulation day(s.inputs, policy, "dispatch.on_demand", s.charger, "charger",
-                                 cached.calculator(), sink);
+      network::DaySimulation day(s.inputs, policy, s.charger, cached.calculator(), sink);
       last = day.run();
     } else {
       network::EngineFlights flights(s.inputs.network, s.profile, s.wind, s.aircraft);
-      network::DaySimulation day(s.inputs, policy, "dispatch.on_demand", s.charger, "charger",
-                                 flights.calculator(), sink);
+      network::DaySimulation day(s.inputs, policy, s.charger, flights.calculator(), sink);
       last = day.run();
       engine_runs = flights.engine_runs();
     }

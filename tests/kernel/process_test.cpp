@@ -181,5 +181,29 @@ TEST(KernelProcess, InvalidDelayThrowsInsideTheProcess) {
   EXPECT_TRUE(caught);
 }
 
+TEST(KernelProcess, StartRunsTheFirstStepInsideTheCallerWithoutAnEvent) {
+  Simulator sim;
+  Trace trace;
+  sim.run_until(100);
+  start(sleeper(sim, trace, "p", 10, 5));
+  EXPECT_EQ(trace, (Trace{"p start@100"}));  // before start() returned
+  EXPECT_EQ(sim.pending(), 1u);              // only its first delay
+  sim.run();
+  EXPECT_EQ(trace, (Trace{"p start@100", "p woke@110", "p done@115"}));
+  EXPECT_EQ(sim.executed(), 2u);  // spawn() would have taken a third event to start it
+}
+
+Process failing_at_once(int* live) {
+  Guard guard(live);
+  throw std::runtime_error("refused");
+  co_return;
+}
+
+TEST(KernelProcess, StartPropagatesAnExceptionOfTheFirstStepAndFreesTheProcess) {
+  int live = 0;
+  EXPECT_THROW(start(failing_at_once(&live)), std::runtime_error);
+  EXPECT_EQ(live, 0);
+}
+
 }  // namespace
 }  // namespace vertisim::kernel

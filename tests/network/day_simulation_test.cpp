@@ -11,6 +11,7 @@
 #include "kernel/time.hpp"
 #include "network_test_support.hpp"
 #include "plugin/catalog.hpp"
+#include "plugin/guarded_models.hpp"
 
 namespace vertisim::network {
 namespace {
@@ -40,7 +41,7 @@ TEST(DaySimulation, OneAircraftOnePassengerHasHandComputedTimes) {
       });
   FlatCharger charger(315e3);
   Rows rows;
-  DaySimulation day(in, policy, "test.policy", charger, "test.charger", flight.calculator(), &rows);
+  DaySimulation day(in, policy, charger, flight.calculator(), &rows);
   const DayResult r = day.run();
   ASSERT_TRUE(r.audit.passed) << r.audit.failures.front();
 
@@ -122,7 +123,7 @@ TEST(DaySimulation, SocSeenByPoliciesDropsPhaseByPhaseDuringTheFlight) {
         if (e.type == NetworkEventType::wakeup) soc[v.now_s()] = v.aircraft(0).soc;
       });
   FlatCharger charger(315e3);
-  DaySimulation day(in, policy, "p", charger, "c", flight.calculator());
+  DaySimulation day(in, policy, charger, flight.calculator());
   ASSERT_TRUE(day.run().audit.passed);
   const auto after = [](double kwh) { return 1.0 - kwh / 160.0; };
   EXPECT_NEAR(soc[30.0], 1.0, 1e-12);                              // lift-off
@@ -158,7 +159,7 @@ TEST(DaySimulation, InvalidCommandsAreRejectedWithAReasonAndCounted) {
       });
   FlatCharger charger(315e3);
   Rows rows;
-  DaySimulation day(in, policy, "test.policy", charger, "test.charger", half_hour, &rows);
+  DaySimulation day(in, policy, charger, half_hour, &rows);
   const DayResult r = day.run();
   ASSERT_EQ(reasons.size(), 9u);
   EXPECT_NE(reasons[0].find("unknown aircraft 7"), std::string::npos);
@@ -197,7 +198,7 @@ TEST(DaySimulation, FlightThatWouldBreakTheReserveIsRefusedAndChargingRestoresIt
         }
       });
   FlatCharger charger(kCapacity / 1000.0);  // 1000 s for a full charge
-  DaySimulation day(in, policy, "test.policy", charger, "test.charger", half_hour);
+  DaySimulation day(in, policy, charger, half_hour);
   const DayResult r = day.run();
   ASSERT_EQ(accepted.size(), 2u);
   EXPECT_FALSE(accepted[0]);
@@ -226,7 +227,7 @@ TEST(DaySimulation, ChargerQueueServesAircraftInTurn) {
       });
   FlatCharger charger(kCapacity / 1000.0);  // 500 s from 50 % to 100 %
   Rows rows;
-  DaySimulation day(in, policy, "test.policy", charger, "test.charger", half_hour, &rows);
+  DaySimulation day(in, policy, charger, half_hour, &rows);
   const DayResult r = day.run();
   EXPECT_EQ(finished_at, (std::vector<double>{500.0, 1000.0, 1500.0}));
   EXPECT_EQ(states, std::vector<sdk::AircraftState>(3, sdk::AircraftState::charging));
@@ -256,7 +257,7 @@ TEST(DaySimulation, FatoSeparationMakesTheSecondArrivalHold) {
       });
   FlatCharger charger(315e3);
   Rows rows;
-  DaySimulation day(in, policy, "p", charger, "c", flight.calculator(), &rows);
+  DaySimulation day(in, policy, charger, flight.calculator(), &rows);
   const DayResult r = day.run();
   ASSERT_TRUE(r.audit.passed) << r.audit.failures.front();
   ASSERT_EQ(rows.table(kF).size(), 2u);
@@ -299,7 +300,7 @@ TEST(DaySimulation, WithInstantLandingsTheHoldIsExactlyTheSeparation) {
       });
   FlatCharger charger(315e3);
   Rows rows;
-  DaySimulation day(in, policy, "p", charger, "c", flight.calculator(), &rows);
+  DaySimulation day(in, policy, charger, flight.calculator(), &rows);
   ASSERT_TRUE(day.run().audit.passed);
   EXPECT_DOUBLE_EQ(num(rows.table(kF)[1], kF, "hold_s"), 75.0);
 }
@@ -323,7 +324,7 @@ TEST(DaySimulation, FatoSeparationQueuesDepartures) {
       });
   FlatCharger charger(315e3);
   Rows rows;
-  DaySimulation day(in, policy, "p", charger, "c", flight.calculator(), &rows);
+  DaySimulation day(in, policy, charger, flight.calculator(), &rows);
   const DayResult r = day.run();
   ASSERT_TRUE(r.audit.passed) << r.audit.failures.front();
   EXPECT_DOUBLE_EQ(num(rows.table(kF)[0], kF, "departure_s"), 30.0);
@@ -352,7 +353,7 @@ TEST(DaySimulation, AirspaceSeparatesCruisingAircraft) {
       });
   FlatCharger charger(315e3);
   Rows rows;
-  DaySimulation day(in, policy, "p", charger, "c", flight.calculator(), &rows);
+  DaySimulation day(in, policy, charger, flight.calculator(), &rows);
   const DayResult r = day.run();
   ASSERT_TRUE(r.audit.passed) << r.audit.failures.front();
   const double speed = 100000.0 / 1500.0;
@@ -384,7 +385,7 @@ TEST(DaySimulation, ArrivalWithoutAFreePadHoldsUntilOneIsFreed) {
       });
   FlatCharger charger(315e3);
   Rows rows;
-  DaySimulation day(in, policy, "p", charger, "c", flight.calculator(), &rows);
+  DaySimulation day(in, policy, charger, flight.calculator(), &rows);
   const DayResult r = day.run();
   ASSERT_TRUE(r.audit.passed) << r.audit.failures.front();
   // Aircraft 0 reaches B's fix at 30 + 1850 = 1880 s and holds: no pad. Aircraft 1 leaves its
@@ -421,7 +422,7 @@ TEST(DaySimulation, AircraftOfTheStartingStateEnterWhenTheirArcEnds) {
         if (e.type == NetworkEventType::aircraft_idle) idle.push_back({e.time_s, e.aircraft});
       });
   FlatCharger charger(315e3);
-  DaySimulation day(in, policy, "p", charger, "c", half_hour);
+  DaySimulation day(in, policy, charger, half_hour);
   const DayResult r = day.run();
   ASSERT_TRUE(r.audit.passed) << r.audit.failures.front();
   ASSERT_FALSE(idle.empty());
@@ -431,7 +432,7 @@ TEST(DaySimulation, AircraftOfTheStartingStateEnterWhenTheirArcEnds) {
   DayInputs full = two_vertiports(1, 0);
   full.fleet.aircraft.emplace();
   for (int k = 0; k < 5; ++k) full.fleet.aircraft->push_back({0, 0.9, 0.0});
-  EXPECT_THROW(DaySimulation(full, policy, "p", charger, "c", half_hour), std::invalid_argument);
+  EXPECT_THROW(DaySimulation(full, policy, charger, half_hour), std::invalid_argument);
   // Three idle aircraft and one on an arc: a pad is left, so it is parked at once.
   DayInputs room = two_vertiports(1, 0);
   room.fleet.aircraft.emplace();
@@ -444,7 +445,7 @@ TEST(DaySimulation, AircraftOfTheStartingStateEnterWhenTheirArcEnds) {
           EXPECT_EQ(view.aircraft(3).vertiport, 0);
         }
       });
-  DaySimulation parked(room, check, "p", charger, "c", half_hour);
+  DaySimulation parked(room, check, charger, half_hour);
   EXPECT_TRUE(parked.run().audit.passed);
 }
 
@@ -454,7 +455,8 @@ TEST(DaySimulation, PolicyThatThrowsBecomesAPluginErrorNamingIt) {
     throw std::runtime_error("policy bug");
   });
   FlatCharger charger(315e3);
-  DaySimulation day(in, policy, "dispatch.buggy", charger, "test.charger", half_hour);
+  plugin::GuardedDispatch guarded(policy, "dispatch.buggy", "plugins.dispatch");
+  DaySimulation day(in, guarded, charger, half_hour, nullptr, &plugin::rethrow_with_context);
   try {
     day.run();
     FAIL() << "expected an error";
@@ -477,7 +479,8 @@ TEST(DaySimulation, AnErrorDuringTheDayNamesItsSimulationTime) {
         throw std::runtime_error("policy bug");
       });
   FlatCharger charger(315e3);
-  DaySimulation day(in, policy, "dispatch.buggy", charger, "test.charger", half_hour);
+  plugin::GuardedDispatch guarded(policy, "dispatch.buggy", "plugins.dispatch");
+  DaySimulation day(in, guarded, charger, half_hour, nullptr, &plugin::rethrow_with_context);
   try {
     day.run();
     FAIL() << "expected an error";
@@ -497,22 +500,22 @@ TEST(DaySimulation, RejectsInconsistentNetworks) {
   FlatCharger charger(315e3);
   {
     DayInputs in = two_vertiports(5, 0);  // 4 pads at A
-    EXPECT_THROW(DaySimulation(in, policy, "p", charger, "c", half_hour), std::invalid_argument);
+    EXPECT_THROW(DaySimulation(in, policy, charger, half_hour), std::invalid_argument);
   }
   {
     DayInputs in = two_vertiports(1, 0);
     in.network.vertiports[1].chargers = 5;  // more chargers than pads
-    EXPECT_THROW(DaySimulation(in, policy, "p", charger, "c", half_hour), std::invalid_argument);
+    EXPECT_THROW(DaySimulation(in, policy, charger, half_hour), std::invalid_argument);
   }
   {
     DayInputs in = two_vertiports(1, 0);
     in.network.vertiports[0].fato_pads = 0;
-    EXPECT_THROW(DaySimulation(in, policy, "p", charger, "c", half_hour), std::invalid_argument);
+    EXPECT_THROW(DaySimulation(in, policy, charger, half_hour), std::invalid_argument);
   }
   {
     DayInputs in = two_vertiports(1, 0);
     in.layout.taxi_in_s = -1.0;
-    EXPECT_THROW(DaySimulation(in, policy, "p", charger, "c", half_hour), std::invalid_argument);
+    EXPECT_THROW(DaySimulation(in, policy, charger, half_hour), std::invalid_argument);
   }
 }
 
@@ -552,7 +555,7 @@ TEST(DaySimulation, SameInputsGiveIdenticalRecords) {
     Rows rows;
     PhasedFlight flight;
     flight.per_passenger_kwh = 0.5;
-    DaySimulation day(in, policy, "p", charger, "c", flight.calculator(), &rows);
+    DaySimulation day(in, policy, charger, flight.calculator(), &rows);
     day.run();
     return rows.tables;
   };
@@ -586,7 +589,7 @@ TEST(DispatchContract, TimesAreSecondsOnTheKernelsMillisecondTick) {
         if (e.type == NetworkEventType::wakeup) wakeups.push_back(e.time_s);
       });
   FlatCharger charger(315e3);
-  DaySimulation day(in, policy, "p", charger, "c", half_hour);
+  DaySimulation day(in, policy, charger, half_hour);
   ASSERT_TRUE(day.run().audit.passed);
   ASSERT_EQ(event_times.size(), 3u);  // start, passenger, wakeup
   EXPECT_EQ(event_times[1], 100.0);
@@ -612,7 +615,7 @@ TEST(DispatchContract, DurationsAreUnroundedAndStepsEndOnTheNearestTick) {
         if (e.type == NetworkEventType::charge_finished) finished.push_back(e.time_s);
       });
   FlatCharger charger(0.5 * kCapacity / 500.0004);  // half a battery in 500.0004 s
-  DaySimulation day(in, policy, "p", charger, "c", half_hour);
+  DaySimulation day(in, policy, charger, half_hour);
   ASSERT_TRUE(day.run().audit.passed);
   EXPECT_NEAR(estimate, 500.0004, 1e-9);
   EXPECT_EQ(finished, std::vector<double>{500.0});
@@ -637,7 +640,7 @@ TEST(DispatchContract, AWakeupAtOrBeforeNowFromAWakeupRunsAtTheNextTick) {
         }
       });
   FlatCharger charger(315e3);
-  DaySimulation day(in, policy, "p", charger, "c", half_hour);
+  DaySimulation day(in, policy, charger, half_hour);
   const DayResult r = day.run();
   ASSERT_EQ(results.size(), 4u);
   EXPECT_EQ(results[0].time_s, 50.0);
@@ -664,7 +667,7 @@ TEST(DispatchContract, AWakeupAtOrBeforeNowFromAnotherEventRunsAfterThisTicksCha
           wakeups.emplace_back(v.now_s(), v.waiting_passengers(0, 1));
       });
   FlatCharger charger(315e3);
-  DaySimulation day(in, policy, "p", charger, "c", half_hour);
+  DaySimulation day(in, policy, charger, half_hour);
   const DayResult r = day.run();
   ASSERT_EQ(results.size(), 1u);
   EXPECT_TRUE(results[0].accepted);
@@ -690,7 +693,7 @@ TEST(DispatchContract, WakeAtRefusesOnlyNonFiniteTimes) {
         if (e.type == NetworkEventType::wakeup) ++wakeups;
       });
   FlatCharger charger(315e3);
-  DaySimulation day(in, policy, "p", charger, "c", half_hour);
+  DaySimulation day(in, policy, charger, half_hour);
   const DayResult r = day.run();
   ASSERT_EQ(results.size(), 4u);
   EXPECT_FALSE(results[0].accepted);
@@ -736,7 +739,7 @@ TEST(DispatchContract, TheViewShowsAnAcceptedCommandAtOnce) {
         checked = true;
       });
   FlatCharger charger(315e3);
-  DaySimulation day(in, policy, "p", charger, "c", half_hour);
+  DaySimulation day(in, policy, charger, half_hour);
   ASSERT_TRUE(day.run().audit.passed);
   EXPECT_TRUE(checked);
 }
@@ -767,7 +770,7 @@ TEST(DispatchContract, AnAircraftWaitingForAChargerIsShownCharging) {
       });
   FlatCharger charger(kCapacity / 1000.0);  // 1000 s for a full charge, 500 s for half
   Rows rows;
-  DaySimulation day(in, policy, "p", charger, "c", half_hour, &rows);
+  DaySimulation day(in, policy, charger, half_hour, &rows);
   ASSERT_TRUE(day.run().audit.passed);
   for (double t : {0.0, 250.0}) {
     ASSERT_EQ(seen[t].size(), 2u) << t;
@@ -788,7 +791,7 @@ TEST(DaySimulation, RunsOnce) {
   ScriptedPolicy policy(
       [](const sdk::NetworkEvent&, const sdk::NetworkView&, sdk::CommandSink&) {});
   FlatCharger charger(315e3);
-  DaySimulation day(in, policy, "p", charger, "c", half_hour);
+  DaySimulation day(in, policy, charger, half_hour);
   day.run();
   EXPECT_THROW(day.run(), std::logic_error);
 }

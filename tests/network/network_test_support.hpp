@@ -178,7 +178,7 @@ class DaySimulationTestPeer {
  public:
   // A waiting passenger vanishes from its waiting room (status left as "waiting").
   static bool drop_waiting_passenger(DaySimulation& d) {
-    for (auto& q : d.queues_) {
+    for (auto& q : d.day_.queues) {
       if (!q.empty()) {
         q.pop_front();
         return true;
@@ -188,17 +188,15 @@ class DaySimulationTestPeer {
   }
   // A charger unit is taken without any aircraft holding it.
   static void leak_charger(DaySimulation& d, int vertiport) {
-    d.vertiports_[static_cast<std::size_t>(vertiport)].chargers->request([] {});
+    d.day_.port(vertiport).chargers->request([] {});
   }
   // An idle aircraft forgets its parking pad (the pad unit stays in use).
-  static void forget_pad(DaySimulation& d, int aircraft) {
-    d.aircraft_[static_cast<std::size_t>(aircraft)].pad_at = -1;
-  }
+  static void forget_pad(DaySimulation& d, int aircraft) { d.day_.agent(aircraft).pad_at = -1; }
   // Drains an aircraft's battery below zero without any flight.
   static void drain(DaySimulation& d, int aircraft) {
-    d.settle_soc(d.aircraft_[static_cast<std::size_t>(aircraft)], -0.05, "a test drain");
+    d.settle_soc(d.day_.agent(aircraft), -0.05, "a test drain");
   }
-  static AuditResult audit(const DaySimulation& d) { return d.audit(); }
+  static AuditResult audit(const DaySimulation& d) { return network::audit(d.day_); }
 };
 
 inline bool mentions(const AuditResult& r, const std::string& what) {

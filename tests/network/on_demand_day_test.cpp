@@ -39,8 +39,7 @@ TEST(OnDemand, FourPassengersFillATripAtOnce) {
   OnDemandDispatch policy;
   FlatCharger charger(315e3);
   Rows rows;
-  DaySimulation day(in, policy, "dispatch.on_demand", charger, "c", PhasedFlight{}.calculator(),
-                    &rows);
+  DaySimulation day(in, policy, charger, PhasedFlight{}.calculator(), &rows);
   const DayResult r = day.run();
   ASSERT_TRUE(r.audit.passed) << r.audit.failures.front();
   EXPECT_EQ(boarded_times(rows), (std::vector<double>{30, 30, 30, 30}));
@@ -56,8 +55,7 @@ TEST(OnDemand, ATripLeavesWhenTheFirstPassengerHasWaitedTheMaximum) {
   OnDemandDispatch policy;  // max_wait 5 min
   FlatCharger charger(315e3);
   Rows rows;
-  DaySimulation day(in, policy, "dispatch.on_demand", charger, "c", PhasedFlight{}.calculator(),
-                    &rows);
+  DaySimulation day(in, policy, charger, PhasedFlight{}.calculator(), &rows);
   const DayResult r = day.run();
   ASSERT_TRUE(r.audit.passed) << r.audit.failures.front();
   EXPECT_EQ(boarded_times(rows), (std::vector<double>{400, 400}));
@@ -78,7 +76,7 @@ TEST(OnDemand, WithAmpleFleetTheSimulationFormsTheAggregatedFlights) {
   for (auto& d : flight.duration_s) d /= 10;  // short hops: aircraft come back quickly
   for (auto& e : flight.energy_kwh) e /= 10;
   Rows rows;
-  DaySimulation day(in, policy, "dispatch.on_demand", charger, "c", flight.calculator(), &rows);
+  DaySimulation day(in, policy, charger, flight.calculator(), &rows);
   const DayResult r = day.run();
   ASSERT_TRUE(r.audit.passed) << r.audit.failures.front();
   const auto formed = form_flights(in.passengers, 2, 4, 240.0);
@@ -103,8 +101,7 @@ TEST(OnDemand, AnAircraftThatLacksEnergyChargesFirst) {
   OnDemandDispatch policy;
   FlatCharger charger(kCapacity / 1000.0);  // 500 s to full
   Rows rows;
-  DaySimulation day(in, policy, "dispatch.on_demand", charger, "c", PhasedFlight{}.calculator(),
-                    &rows);
+  DaySimulation day(in, policy, charger, PhasedFlight{}.calculator(), &rows);
   const DayResult r = day.run();
   ASSERT_TRUE(r.audit.passed) << r.audit.failures.front();
   EXPECT_EQ(boarded_times(rows), (std::vector<double>{500, 500, 500, 500}));
@@ -119,8 +116,7 @@ TEST(OnDemand, RepositionsWhenOneSideRunsDry) {
   OnDemandDispatch policy;
   FlatCharger charger(315e3);
   Rows rows;
-  DaySimulation day(in, policy, "dispatch.on_demand", charger, "c", PhasedFlight{}.calculator(),
-                    &rows);
+  DaySimulation day(in, policy, charger, PhasedFlight{}.calculator(), &rows);
   const DayResult r = day.run();
   ASSERT_TRUE(r.audit.passed) << r.audit.failures.front();
   EXPECT_EQ(metric(r, "passengers.delivered"), 6.0);
@@ -180,7 +176,7 @@ TEST(Audit, ImpossibleCommandsAreRejectedAndTheStateStaysConsistent) {
         if (e.type != NetworkEventType::wakeup) c.wake_at(-100.0);
       });
   FlatCharger charger(315e3);
-  DaySimulation day(in, policy, "test.chaos", charger, "c", PhasedFlight{}.calculator());
+  DaySimulation day(in, policy, charger, PhasedFlight{}.calculator());
   const DayResult r = day.run();
   EXPECT_GT(attempts, 100);
   EXPECT_GT(metric(r, "dispatch.rejected_commands"), 500.0);
@@ -199,7 +195,7 @@ TEST(Audit, PolicyThatStrandsAnAircraftAtAFullVertiportFailsTheAudit) {
         if (e.type == NetworkEventType::start) c.fly({0, 1, 0});
       });
   FlatCharger charger(315e3);
-  DaySimulation day(in, policy, "test.stranding", charger, "c", PhasedFlight{}.calculator());
+  DaySimulation day(in, policy, charger, PhasedFlight{}.calculator());
   const DayResult r = day.run();
   EXPECT_FALSE(r.audit.passed);
   EXPECT_TRUE(mentions(r.audit, "below zero")) << r.audit.failures.front();
@@ -226,7 +222,7 @@ DayResult run_with_sabotage(const std::function<void(DaySimulation&)>& act,
         inner.on_event(e, v, c);
       });
   FlatCharger charger(315e3);
-  DaySimulation day(in, policy, "test.sabotage", charger, "c", PhasedFlight{}.calculator());
+  DaySimulation day(in, policy, charger, PhasedFlight{}.calculator());
   target = &day;
   DayResult r = day.run();
   EXPECT_TRUE(done);
@@ -259,7 +255,7 @@ TEST(Audit, CatchesAPadHeldByNobodyAndANegativeSoc) {
   ScriptedPolicy policy(
       [](const sdk::NetworkEvent&, const sdk::NetworkView&, sdk::CommandSink&) {});
   FlatCharger charger(315e3);
-  DaySimulation day(in, policy, "p", charger, "c", PhasedFlight{}.calculator());
+  DaySimulation day(in, policy, charger, PhasedFlight{}.calculator());
   ASSERT_TRUE(day.run().audit.passed);
   DaySimulationTestPeer::forget_pad(day, 1);
   DaySimulationTestPeer::drain(day, 0);
@@ -325,8 +321,7 @@ TEST(NetworkDay, TwentyFourHoursAdd500ServesEveryPassenger) {
   OnDemandDispatch policy;
   FlatCharger charger(315e3);
   Rows rows;
-  DaySimulation day(fx.inputs, policy, "dispatch.on_demand", charger, "c", flights.calculator(),
-                    &rows);
+  DaySimulation day(fx.inputs, policy, charger, flights.calculator(), &rows);
   const DayResult r = day.run();
   ASSERT_TRUE(r.audit.passed) << r.audit.failures.front();
   const double arrived = metric(r, "passengers.arrived");
@@ -376,8 +371,7 @@ TEST(NetworkDay, SameSeedGivesIdenticalRecordsOnTheEngine) {
     OnDemandDispatch policy;
     FlatCharger charger(315e3);
     Rows rows;
-    DaySimulation day(fx.inputs, policy, "dispatch.on_demand", charger, "c", flights.calculator(),
-                      &rows);
+    DaySimulation day(fx.inputs, policy, charger, flights.calculator(), &rows);
     const DayResult r = day.run();
     EXPECT_TRUE(r.audit.passed);
     return rows.tables;

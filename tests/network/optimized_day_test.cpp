@@ -54,8 +54,7 @@ DayResult fly(DayInputs in, OptimizedDispatch& policy, Rows& rows,
               const PhasedFlight& flight = {}) {
   FlatCharger charger(315e3);
   test::configure(policy, test::params_map(), 1, sdk::ScenarioInfo{"t", "", 1, 0, in.horizon_s});
-  DaySimulation day(std::move(in), policy, "dispatch.optimized", charger, "c", flight.calculator(),
-                    &rows);
+  DaySimulation day(std::move(in), policy, charger, flight.calculator(), &rows);
   DayResult r = day.run();
   EXPECT_TRUE(r.audit.passed) << r.audit.failures.front();
   return r;
@@ -150,7 +149,7 @@ TEST(Optimized, WithoutAPlanTheRunFailsWithTheReason) {
   OptimizedDispatch policy;
   EXPECT_TRUE(policy.needs_plan());
   FlatCharger charger(315e3);
-  DaySimulation day(in, policy, "dispatch.optimized", charger, "c", PhasedFlight{}.calculator());
+  DaySimulation day(in, policy, charger, PhasedFlight{}.calculator());
   try {
     day.run();
     FAIL() << "ran without a plan";

@@ -1,0 +1,109 @@
+#include "network/day_state.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace vertisim::network {
+
+using flight::FlightPhase;
+
+std::string fmt_double(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+DayState::DayState(DayInputs in, const sdk::ChargerModel& charger_model, FlightCalculator calc)
+    : inputs(std::move(in)),
+      charger(charger_model),
+      flights(std::move(calc)),
+      airspace(static_cast<int>(inputs.network.vertiports.size()), inputs.airspace) {
+  if (!flights.leg) throw std::invalid_argument("DaySimulation: the flight calculator is empty");
+  const std::size_t n = inputs.network.vertiports.size();
+  vertiports.reserve(n);
+  for (std::size_t v = 0; v < n; ++v) {
+    const VertiportLayout& layout = v < inputs.layouts.size() ? inputs.layouts[v] : inputs.layout;
+    vertiports.emplace_back(sim, inputs.network.vertiports[v], layout,
+                            inputs.operations.arrivals_first);
+  }
+  queues.resize(n * n);
+}
+
+const std::string& DayState::port_id(int v) const {
+  static const std::string none;
+  if (v < 0 || v >= static_cast<int>(inputs.network.vertiports.size())) return none;
+  return inputs.network.vertiports[static_cast<std::size_t>(v)].id;
+}
+
+FlightLeg DayState::leg(int origin, int destination, int passengers, double departure_s) const {
+  FlightLeg l = flights.leg(origin, destination, passengers, departure_s);
+  bool ok = std::isfinite(l.soc_used) && std::isfinite(l.energy_j) && l.energy_j >= 0.0;
+  for (std::size_t k = 0; k < kPhases; ++k) {
+    ok = ok && std::isfinite(l.phase_duration_s[k]) && l.phase_duration_s[k] >= 0.0 &&
+         std::isfinite(l.phase_energy_j[k]) && l.phase_energy_j[k] >= 0.0;
+  }
+  if (!ok) {
+    throw std::runtime_error("flight calculator returned an invalid leg " + port_id(origin) +
+                             " -> " + port_id(destination) + " at " + fmt_double(departure_s) +
+                             " s: negative or non-finite duration or energy");
+  }
+  return l;
+}
+
+double DayState::hold_power_w(int vertiport, int passengers, double time_s) const {
+  const double w = flights.hold_power_w ? flights.hold_power_w(vertiport, passengers, time_s) : 0.0;
+  if (!std::isfinite(w) || w < 0.0) {
+    throw std::runtime_error("flight calculator returned hold power " + fmt_double(w) + " W");
+  }
+  return w;
+}
+
+double DayState::charge_time_s(double soc_from, double soc_to) const {
+  return charger.time_to_charge_s(soc_from, soc_to, inputs.aircraft.battery_capacity_j);
+}
+
+double DayState::flight_energy_until(const AircraftAgent& a, double t) {
+  double e = 0.0;
+  double left = t;
+  const auto step = [&](double duration, double energy) {
+    if (left <= 0.0) return;
+    if (left >= duration) {
+      e += energy;
+      left -= duration;
+    } else {
+      e += energy * (left / duration);
+      left = 0.0;
+    }
+  };
+  step(a.leg.duration(FlightPhase::hover_climb), a.leg.energy(FlightPhase::hover_climb));
+  step(a.leg.duration(FlightPhase::climb_transition), a.leg.energy(FlightPhase::climb_transition));
+  step(a.leg.duration(FlightPhase::climb), a.leg.energy(FlightPhase::climb));
+  step(a.leg.duration(FlightPhase::cruise) + a.airspace_delay_s,
+       a.leg.energy(FlightPhase::cruise) + a.delay_energy_j);
+  step(a.leg.duration(FlightPhase::descent), a.leg.energy(FlightPhase::descent));
+  step(a.leg.duration(FlightPhase::descent_transition),
+       a.leg.energy(FlightPhase::descent_transition));
+  return e;
+}
+
+double DayState::soc_now(const AircraftAgent& a) const {
+  const double cap = inputs.aircraft.battery_capacity_j;
+  if (!(cap > 0.0)) return a.soc;
+  switch (a.activity) {
+    case Activity::takeoff:
+    case Activity::flying:
+      return a.soc_liftoff - flight_energy_until(a, now_s() - a.liftoff_s) / cap;
+    case Activity::holding:
+      return a.soc - std::max(0.0, a.hold_power_w) * (now_s() - a.fix_s) / cap;
+    case Activity::landing: {
+      const double d = a.leg.duration(FlightPhase::hover_descent);
+      const double f = d > 0.0 ? std::min(1.0, (now_s() - a.landing_s) / d) : 0.0;
+      return a.soc - f * a.leg.energy(FlightPhase::hover_descent) / cap;
+    }
+    default: return a.soc;
+  }
+}
+
+}  // namespace vertisim::network

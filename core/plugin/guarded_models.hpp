@@ -1,0 +1,104 @@
+#pragma once
+// Plugin instances seen through their plain SDK interfaces, every call guarded: an exception
+// becomes a PluginError naming the plugin, its scenario key and the call (guarded_call). This is
+// how the app hands plugins to the domain layers (core/network, core/flight), which know only
+// the SDK's interfaces. The wrapped object must outlive the wrapper.
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "plugin/catalog.hpp"
+#include "vertisim/sdk/aircraft_model.hpp"
+#include "vertisim/sdk/charger_model.hpp"
+#include "vertisim/sdk/dispatch_policy.hpp"
+#include "vertisim/sdk/wind_model.hpp"
+
+namespace vertisim::plugin {
+
+class GuardedDispatch final : public sdk::DispatchPolicy {
+ public:
+  GuardedDispatch(sdk::DispatchPolicy& policy, std::string name, std::string instance)
+      : policy_(policy), name_(std::move(name)), instance_(std::move(instance)) {}
+  template <class I>
+  explicit GuardedDispatch(const PluginInstance<I>& p)
+      : GuardedDispatch(*p, p.name(), p.instance()) {}
+
+  void on_event(const sdk::NetworkEvent& event, const sdk::NetworkView& view,
+                sdk::CommandSink& commands) override {
+    guarded_call(name_, instance_, "on_event", [&] { policy_.on_event(event, view, commands); });
+  }
+  bool needs_plan() const override {
+    return guarded_call(name_, instance_, "needs_plan", [&] { return policy_.needs_plan(); });
+  }
+  std::vector<sdk::Metric> metrics() const override {
+    return guarded_call(name_, instance_, "metrics", [&] { return policy_.metrics(); });
+  }
+
+ private:
+  sdk::DispatchPolicy& policy_;
+  std::string name_, instance_;
+};
+
+// Also refuses a negative or non-finite charging time, naming the plugin.
+class GuardedCharger final : public sdk::ChargerModel {
+ public:
+  GuardedCharger(const sdk::ChargerModel& charger, std::string name, std::string instance)
+      : charger_(charger), name_(std::move(name)), instance_(std::move(instance)) {}
+  template <class I>
+  explicit GuardedCharger(const PluginInstance<I>& p)
+      : GuardedCharger(*p, p.name(), p.instance()) {}
+
+  double battery_power_w(double soc, double capacity_j) const override {
+    return guarded_call(name_, instance_, "battery_power_w",
+                        [&] { return charger_.battery_power_w(soc, capacity_j); });
+  }
+  double time_to_charge_s(double soc_from, double soc_to, double capacity_j) const override;
+  double soc_after(double soc_from, double duration_s, double capacity_j) const override {
+    return guarded_call(name_, instance_, "soc_after",
+                        [&] { return charger_.soc_after(soc_from, duration_s, capacity_j); });
+  }
+
+ private:
+  const sdk::ChargerModel& charger_;
+  std::string name_, instance_;
+};
+
+class GuardedWind final : public sdk::WindModel {
+ public:
+  GuardedWind(const sdk::WindModel& wind, std::string name, std::string instance)
+      : wind_(wind), name_(std::move(name)), instance_(std::move(instance)) {}
+  sdk::WindVector wind(const sdk::WindQuery& query) const override {
+    return guarded_call(name_, instance_, "wind", [&] { return wind_.wind(query); });
+  }
+
+ private:
+  const sdk::WindModel& wind_;
+  std::string name_, instance_;
+};
+
+class GuardedAircraft final : public sdk::AircraftModel {
+ public:
+  GuardedAircraft(const sdk::AircraftModel& aircraft, std::string name, std::string instance)
+      : aircraft_(aircraft), name_(std::move(name)), instance_(std::move(instance)) {}
+  template <class I>
+  explicit GuardedAircraft(const PluginInstance<I>& p)
+      : GuardedAircraft(*p, p.name(), p.instance()) {}
+  sdk::AircraftSpec spec() const override {
+    return guarded_call(name_, instance_, "spec", [&] { return aircraft_.spec(); });
+  }
+  double power_w(const sdk::PowerQuery& query) const override {
+    return guarded_call(name_, instance_, "power_w", [&] { return aircraft_.power_w(query); });
+  }
+
+ private:
+  const sdk::AircraftModel& aircraft_;
+  std::string name_, instance_;
+};
+
+// For network::ErrorContext: inside a catch block, rethrows the current exception with `when`
+// in front of its message, keeping its type (PluginError, the standard logic and runtime
+// errors); a ParamError and any other exception are rethrown unchanged.
+[[noreturn]] void rethrow_with_context(const std::string& when);
+
+}  // namespace vertisim::plugin

@@ -1,8 +1,6 @@
 # The wind-resilience study's own parts (docs/study.md): the study file, the flight table cache,
 # day clustering on Eigen, the study database and report. The pipeline that runs them with the
 # plugins and the planner processes is `vertisim study` (core/app/study_command.cpp).
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
 add_library(vertisim_study STATIC
   day_clustering.cpp
   flight_days.cpp
@@ -11,4 +9,4 @@ add_library(vertisim_study STATIC
 target_include_directories(vertisim_study PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(vertisim_study
   PUBLIC vertisim_config vertisim_sdk Eigen3::Eigen
-  PRIVATE vertisim_geo PkgConfig::SQLITE3)
+  PRIVATE vertisim_geo vertisim_storage)

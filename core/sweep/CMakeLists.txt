@@ -1,7 +1,5 @@
 # Sweeps (docs/sweep.md): replicated comparisons of plugin variants over a parameter grid, their
 # statistics over replications and the sweep report.
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
 add_library(vertisim_sweep STATIC
   replication_statistics.cpp
   sweep_database.cpp
@@ -10,4 +8,4 @@ add_library(vertisim_sweep STATIC
 target_include_directories(vertisim_sweep PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(vertisim_sweep
   PUBLIC vertisim_sdk
-  PRIVATE vertisim_config Boost::headers PkgConfig::SQLITE3)
+  PRIVATE vertisim_config vertisim_storage Boost::headers)

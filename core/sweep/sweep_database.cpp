@@ -1,18 +1,19 @@
 #include "sweep/sweep_database.hpp"
 
-#include <sqlite3.h>
-
 #include <cmath>
 #include <map>
 #include <stdexcept>
 
 #include "config/content_hash.hpp"
+#include "storage/sqlite_database.hpp"
 #include "vertisim/sdk/atomic_file.hpp"
 
 namespace vertisim::sweep {
 namespace {
 
 namespace fs = std::filesystem;
+using storage::SqliteDatabase;
+using storage::SqliteStatement;
 
 constexpr const char* kSchema = R"(
 CREATE TABLE IF NOT EXISTS sweep (key TEXT PRIMARY KEY, value TEXT);
@@ -50,64 +51,6 @@ std::string json_list(const std::vector<std::string>& items) {
   return out + "]";
 }
 
-// A prepared statement, finalized on scope exit.
-class Statement {
- public:
-  Statement(sqlite3* db, const std::string& sql, const fs::path& file) : db_(db), file_(file) {
-    if (sqlite3_prepare_v2(db, sql.c_str(), -1, &stmt_, nullptr) != SQLITE_OK)
-      throw std::runtime_error(file.string() + ": " + sqlite3_errmsg(db) + " (in: " + sql + ")");
-  }
-  ~Statement() { sqlite3_finalize(stmt_); }
-  Statement(const Statement&) = delete;
-  Statement& operator=(const Statement&) = delete;
-
-  Statement& bind(int i, const std::string& v) {
-    sqlite3_bind_text(stmt_, i, v.c_str(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
-    return *this;
-  }
-  Statement& bind(int i, std::int64_t v) {
-    sqlite3_bind_int64(stmt_, i, v);
-    return *this;
-  }
-  Statement& bind(int i, double v) {
-    if (std::isfinite(v))
-      sqlite3_bind_double(stmt_, i, v);
-    else
-      sqlite3_bind_null(stmt_, i);
-    return *this;
-  }
-  Statement& bind_null(int i) {
-    sqlite3_bind_null(stmt_, i);
-    return *this;
-  }
-  // Runs to completion (a statement without rows).
-  void run() {
-    if (const int rc = sqlite3_step(stmt_); rc != SQLITE_DONE)
-      throw std::runtime_error(file_.string() + ": " + sqlite3_errmsg(db_));
-    sqlite3_reset(stmt_);
-    sqlite3_clear_bindings(stmt_);
-  }
-  // Steps to the next row; false at the end.
-  bool next() {
-    const int rc = sqlite3_step(stmt_);
-    if (rc == SQLITE_ROW) return true;
-    if (rc != SQLITE_DONE) throw std::runtime_error(file_.string() + ": " + sqlite3_errmsg(db_));
-    return false;
-  }
-  std::string text(int c) const {
-    const auto* p = sqlite3_column_text(stmt_, c);
-    return p ? reinterpret_cast<const char*>(p) : "";
-  }
-  bool is_null(int c) const { return sqlite3_column_type(stmt_, c) == SQLITE_NULL; }
-  std::int64_t integer(int c) const { return sqlite3_column_int64(stmt_, c); }
-  double real(int c) const { return sqlite3_column_double(stmt_, c); }
-
- private:
-  sqlite3* db_;
-  sqlite3_stmt* stmt_ = nullptr;
-  const fs::path& file_;
-};
-
 std::string csv_field(const std::string& text) {
   if (text.find_first_of(",\"\n") == std::string::npos) return text;
   std::string out = "\"";
@@ -131,11 +74,14 @@ std::string sweep_hash(const std::vector<SweepRun>& runs) {
 }
 
 void SweepDatabase::exec(const std::string& sql) const {
-  char* message = nullptr;
-  if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &message) != SQLITE_OK) {
-    const std::string text = message ? message : sqlite3_errmsg(db_);
-    sqlite3_free(message);
-    throw std::runtime_error(file_.string() + ": " + text);
+  db_->exec(sql);
+}
+
+// Ends a failed transaction; an error here would hide the one being reported.
+void rollback(const SqliteDatabase& db) {
+  try {
+    db.exec("ROLLBACK");
+  } catch (const std::exception&) {
   }
 }
 
@@ -145,21 +91,14 @@ SweepDatabase::SweepDatabase(const fs::path& file, const SweepSpec& spec,
     : file_(file) {
   std::error_code ec;
   if (file.has_parent_path()) fs::create_directories(file.parent_path(), ec);
-  if (sqlite3_open_v2(file.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) !=
-      SQLITE_OK) {
-    const std::string why = db_ ? sqlite3_errmsg(db_) : "out of memory";
-    sqlite3_close(db_);
-    db_ = nullptr;
-    throw std::runtime_error(file.string() + ": cannot open the sweep database: " + why);
-  }
+  db_ = std::make_unique<SqliteDatabase>(file, SqliteDatabase::Mode::create, "sweep database");
   try {
-    sqlite3_busy_timeout(db_, 10000);
     exec("PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL;");
     exec("BEGIN IMMEDIATE");
     // A database of another kind (a run's study.sqlite, say) is refused before anything is
     // written into it.
     {
-      Statement tables(db_, "SELECT name FROM sqlite_master WHERE type='table'", file_);
+      SqliteStatement tables = db_->prepare("SELECT name FROM sqlite_master WHERE type='table'");
       bool any = false, sweep_table = false;
       while (tables.next()) {
         any = true;
@@ -173,9 +112,9 @@ SweepDatabase::SweepDatabase(const fs::path& file, const SweepSpec& spec,
     exec(kSchema);
     const std::string hash = sweep_hash(all_runs);
     {
-      Statement get(db_, "SELECT value FROM sweep WHERE key='sweep_hash'", file_);
+      SqliteStatement get = db_->prepare("SELECT value FROM sweep WHERE key='sweep_hash'");
       if (get.next() && get.text(0) != hash) {
-        Statement name(db_, "SELECT value FROM sweep WHERE key='name'", file_);
+        SqliteStatement name = db_->prepare("SELECT value FROM sweep WHERE key='name'");
         const std::string other = name.next() ? name.text(0) : "?";
         throw std::runtime_error(
             file.string() + ": the database holds the runs of another expansion (sweep '" + other +
@@ -197,9 +136,9 @@ SweepDatabase::SweepDatabase(const fs::path& file, const SweepSpec& spec,
         {"runs", std::to_string(all_runs.size())},
         {"sweep_hash", hash},
         {"vertisim_version", vertisim_version}};
-    Statement fact(db_, "INSERT OR REPLACE INTO sweep (key, value) VALUES (?, ?)", file_);
+    SqliteStatement fact = db_->prepare("INSERT OR REPLACE INTO sweep (key, value) VALUES (?, ?)");
     for (const auto& [k, v] : facts) fact.bind(1, k).bind(2, v).run();
-    Statement variant(db_, "INSERT OR REPLACE INTO variants VALUES (?, ?, ?)", file_);
+    SqliteStatement variant = db_->prepare("INSERT OR REPLACE INTO variants VALUES (?, ?, ?)");
     for (std::size_t i = 0; i < spec.variants.size(); ++i) {
       std::vector<std::string> texts;
       for (const auto& a : spec.variants[i].assignments) texts.push_back(a.text);
@@ -208,14 +147,14 @@ SweepDatabase::SweepDatabase(const fs::path& file, const SweepSpec& spec,
           .bind(3, json_list(texts))
           .run();
     }
-    Statement axis(db_, "INSERT OR REPLACE INTO axes VALUES (?, ?, ?)", file_);
+    SqliteStatement axis = db_->prepare("INSERT OR REPLACE INTO axes VALUES (?, ?, ?)");
     for (std::size_t i = 0; i < spec.axes.size(); ++i)
       axis.bind(1, spec.axes[i].key_path)
           .bind(2, static_cast<std::int64_t>(i))
           .bind(3, json_list(spec.axes[i].values))
           .run();
-    Statement cell(db_, "INSERT OR REPLACE INTO cells VALUES (?, ?)", file_);
-    Statement value(db_, "INSERT OR REPLACE INTO cell_values VALUES (?, ?, ?)", file_);
+    SqliteStatement cell = db_->prepare("INSERT OR REPLACE INTO cells VALUES (?, ?)");
+    SqliteStatement value = db_->prepare("INSERT OR REPLACE INTO cell_values VALUES (?, ?, ?)");
     for (std::size_t c = 0; c < spec.cells(); ++c) {
       cell.bind(1, static_cast<std::int64_t>(c)).bind(2, spec.cell_label(c)).run();
       const auto levels = spec.levels(c);
@@ -225,10 +164,9 @@ SweepDatabase::SweepDatabase(const fs::path& file, const SweepSpec& spec,
             .bind(3, spec.axes[a].labels[levels[a]])
             .run();
     }
-    Statement run(db_,
-                  "INSERT OR IGNORE INTO runs (run_id, position, variant, cell, seed, status, "
-                  "plugins) VALUES (?, ?, ?, ?, ?, 'pending', ?)",
-                  file_);
+    SqliteStatement run = db_->prepare(
+        "INSERT OR IGNORE INTO runs (run_id, position, variant, cell, seed, status, "
+        "plugins) VALUES (?, ?, ?, ?, ?, 'pending', ?)");
     for (const SweepRun& r : runs)
       run.bind(1, r.id)
           .bind(2, static_cast<std::int64_t>(r.position))
@@ -239,20 +177,16 @@ SweepDatabase::SweepDatabase(const fs::path& file, const SweepSpec& spec,
           .run();
     exec("COMMIT");
   } catch (...) {
-    sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
-    sqlite3_close(db_);
-    db_ = nullptr;
+    rollback(*db_);
     throw;
   }
 }
 
-SweepDatabase::~SweepDatabase() {
-  if (db_) sqlite3_close(db_);
-}
+SweepDatabase::~SweepDatabase() = default;
 
 std::set<std::string> SweepDatabase::completed() const {
   std::set<std::string> out;
-  Statement s(db_, "SELECT run_id FROM runs WHERE status='ok'", file_);
+  SqliteStatement s = db_->prepare("SELECT run_id FROM runs WHERE status='ok'");
   while (s.next()) out.insert(s.text(0));
   return out;
 }
@@ -260,37 +194,26 @@ std::set<std::string> SweepDatabase::completed() const {
 std::set<std::string> SweepDatabase::completed_in(const fs::path& file) {
   std::set<std::string> out;
   if (!fs::is_regular_file(file)) return out;
-  sqlite3* db = nullptr;
-  if (sqlite3_open_v2(file.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
-    const std::string why = db ? sqlite3_errmsg(db) : "out of memory";
-    sqlite3_close(db);
-    throw std::runtime_error(file.string() + ": cannot open the sweep database: " + why);
-  }
-  sqlite3_busy_timeout(db, 10000);
-  try {
-    Statement s(db, "SELECT run_id FROM runs WHERE status='ok'", file);
-    while (s.next()) out.insert(s.text(0));
-  } catch (...) {
-    sqlite3_close(db);
-    throw;
-  }
-  sqlite3_close(db);
+  const SqliteDatabase db(file, SqliteDatabase::Mode::read_only, "sweep database");
+  SqliteStatement s = db.prepare("SELECT run_id FROM runs WHERE status='ok'");
+  while (s.next()) out.insert(s.text(0));
   return out;
 }
 
 std::vector<std::pair<std::string, std::string>> SweepDatabase::failures() const {
   std::vector<std::pair<std::string, std::string>> out;
-  Statement s(db_, "SELECT run_id, error FROM runs WHERE status='failed' ORDER BY position", file_);
+  SqliteStatement s =
+      db_->prepare("SELECT run_id, error FROM runs WHERE status='failed' ORDER BY position");
   while (s.next()) out.emplace_back(s.text(0), s.text(1));
   return out;
 }
 
 // The columns of `table` in the attached schema `schema` but its own run_id, with their types.
-std::vector<std::pair<std::string, std::string>> table_columns(sqlite3* db, const fs::path& file,
+std::vector<std::pair<std::string, std::string>> table_columns(const SqliteDatabase& db,
                                                                const std::string& schema,
                                                                const std::string& table) {
   std::vector<std::pair<std::string, std::string>> out;
-  Statement s(db, "SELECT name, type FROM pragma_table_info(?, ?)", file);
+  SqliteStatement s = db.prepare("SELECT name, type FROM pragma_table_info(?, ?)");
   s.bind(1, table).bind(2, schema);
   while (s.next())
     if (s.text(0) != "run_id") out.emplace_back(s.text(0), s.text(1));
@@ -298,18 +221,16 @@ std::vector<std::pair<std::string, std::string>> table_columns(sqlite3* db, cons
 }
 
 std::string quoted(const std::string& name) {
-  std::string out = "\"";
-  for (char c : name) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + '"';
+  return storage::quoted_identifier(name);
 }
 
 // Copies the rows of the run tables of `schema` (an attached run or shard database) into the
 // sweep's tables of the same name, keyed by the sweep's run id: `run_id` (a run database: every
 // row is this run's) or the shard's own run_id column (`run_id` empty).
-void copy_run_tables(sqlite3* db, const fs::path& file, const std::string& schema,
+void copy_run_tables(const SqliteDatabase& db, const std::string& schema,
                      const std::string& run_id) {
   for (const char* table : kRunTables) {
-    const auto columns = table_columns(db, file, schema, table);
+    const auto columns = table_columns(db, schema, table);
     if (columns.empty()) continue;
     std::string create = "CREATE TABLE IF NOT EXISTS main." + quoted(table) + " (run_id TEXT";
     std::string list;
@@ -317,29 +238,23 @@ void copy_run_tables(sqlite3* db, const fs::path& file, const std::string& schem
       create += ", " + quoted(name) + " " + type;
       list += ", " + quoted(name);
     }
-    Statement(db, create + ")", file).run();
-    Statement(db,
-              "CREATE INDEX IF NOT EXISTS main." + quoted(std::string(table) + "_run") + " ON " +
-                  quoted(table) + " (run_id)",
-              file)
+    db.prepare(create + ")").run();
+    db.prepare("CREATE INDEX IF NOT EXISTS main." + quoted(std::string(table) + "_run") + " ON " +
+               quoted(table) + " (run_id)")
         .run();
     if (!run_id.empty()) {
-      Statement erase(db, "DELETE FROM main." + quoted(table) + " WHERE run_id = ?", file);
+      SqliteStatement erase = db.prepare("DELETE FROM main." + quoted(table) + " WHERE run_id = ?");
       erase.bind(1, run_id).run();
-      Statement copy(db,
-                     "INSERT INTO main." + quoted(table) + " (run_id" + list + ") SELECT ?" + list +
-                         " FROM " + schema + "." + quoted(table),
-                     file);
+      SqliteStatement copy =
+          db.prepare("INSERT INTO main." + quoted(table) + " (run_id" + list + ") SELECT ?" + list +
+                     " FROM " + schema + "." + quoted(table));
       copy.bind(1, run_id).run();
     } else {
       // Rows of the shard's ok runs replace this database's rows of those runs.
       const std::string ok = "SELECT run_id FROM " + schema + ".runs WHERE status='ok'";
-      Statement(db, "DELETE FROM main." + quoted(table) + " WHERE run_id IN (" + ok + ")", file)
-          .run();
-      Statement(db,
-                "INSERT INTO main." + quoted(table) + " (run_id" + list + ") SELECT run_id" + list +
-                    " FROM " + schema + "." + quoted(table) + " WHERE run_id IN (" + ok + ")",
-                file)
+      db.prepare("DELETE FROM main." + quoted(table) + " WHERE run_id IN (" + ok + ")").run();
+      db.prepare("INSERT INTO main." + quoted(table) + " (run_id" + list + ") SELECT run_id" +
+                 list + " FROM " + schema + "." + quoted(table) + " WHERE run_id IN (" + ok + ")")
           .run();
     }
   }
@@ -347,18 +262,22 @@ void copy_run_tables(sqlite3* db, const fs::path& file, const std::string& schem
 
 void SweepDatabase::record(const RunResult& r) {
   if (r.ok && !r.tables.empty())
-    exec("ATTACH DATABASE " + json_string(r.tables.string()) + " AS run");
+    exec("ATTACH DATABASE " + storage::quoted_literal(r.tables.string()) + " AS run");
   struct Detach {
     const SweepDatabase* self;
     bool attached;
     ~Detach() {
-      if (attached) sqlite3_exec(self->db_, "DETACH DATABASE run", nullptr, nullptr, nullptr);
+      if (!attached) return;
+      try {
+        self->exec("DETACH DATABASE run");
+      } catch (const std::exception&) {
+      }
     }
   } detach{this, r.ok && !r.tables.empty()};
   exec("BEGIN IMMEDIATE");
   try {
-    Statement update(db_, "UPDATE runs SET status=?, error=?, wall_s=?, shard=? WHERE run_id=?",
-                     file_);
+    SqliteStatement update =
+        db_->prepare("UPDATE runs SET status=?, error=?, wall_s=?, shard=? WHERE run_id=?");
     update.bind(1, std::string(r.ok ? "ok" : "failed"));
     if (r.ok)
       update.bind_null(2);
@@ -370,18 +289,18 @@ void SweepDatabase::record(const RunResult& r) {
     else
       update.bind_null(4);
     update.bind(5, r.run_id).run();
-    if (sqlite3_changes(db_) != 1)
+    if (db_->changes() != 1)
       throw std::runtime_error(file_.string() + ": no run '" + r.run_id + "' to record");
-    Statement erase(db_, "DELETE FROM metrics WHERE run_id=?", file_);
+    SqliteStatement erase = db_->prepare("DELETE FROM metrics WHERE run_id=?");
     erase.bind(1, r.run_id).run();
-    Statement insert(db_, "INSERT OR REPLACE INTO metrics VALUES (?, ?, ?, ?)", file_);
+    SqliteStatement insert = db_->prepare("INSERT OR REPLACE INTO metrics VALUES (?, ?, ?, ?)");
     if (r.ok)
       for (const MetricValue& m : r.metrics)
         insert.bind(1, r.run_id).bind(2, m.name).bind(3, m.value).bind(4, m.unit).run();
-    if (detach.attached) copy_run_tables(db_, file_, "run", r.run_id);
+    if (detach.attached) copy_run_tables(*db_, "run", r.run_id);
     exec("COMMIT");
   } catch (...) {
-    sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+    rollback(*db_);
     throw;
   }
 }
@@ -391,14 +310,14 @@ std::size_t SweepDatabase::merge(const fs::path& shard) {
     throw std::runtime_error(shard.string() + ": no such shard database");
   std::string hash;
   {
-    Statement get(db_, "SELECT value FROM sweep WHERE key='sweep_hash'", file_);
+    SqliteStatement get = db_->prepare("SELECT value FROM sweep WHERE key='sweep_hash'");
     if (get.next()) hash = get.text(0);
   }
-  exec("ATTACH DATABASE " + json_string(shard.string()) + " AS shard");
+  exec("ATTACH DATABASE " + storage::quoted_literal(shard.string()) + " AS shard");
   std::size_t finished = 0;
   try {
     {
-      Statement other(db_, "SELECT value FROM shard.sweep WHERE key='sweep_hash'", shard);
+      SqliteStatement other = db_->prepare("SELECT value FROM shard.sweep WHERE key='sweep_hash'");
       const std::string theirs = other.next() ? other.text(0) : "";
       if (theirs != hash)
         throw std::runtime_error(shard.string() + ": a shard of another expansion (hash '" +
@@ -419,13 +338,16 @@ std::size_t SweepDatabase::merge(const fs::path& shard) {
     exec(
         "INSERT OR REPLACE INTO metrics SELECT x.run_id, x.metric, x.value, x.unit FROM "
         "shard.metrics x JOIN shard.runs s ON s.run_id = x.run_id WHERE s.status='ok'");
-    copy_run_tables(db_, file_, "shard", "");
-    Statement count(db_, "SELECT count(*) FROM shard.runs WHERE status<>'pending'", shard);
+    copy_run_tables(*db_, "shard", "");
+    SqliteStatement count = db_->prepare("SELECT count(*) FROM shard.runs WHERE status<>'pending'");
     if (count.next()) finished = static_cast<std::size_t>(count.integer(0));
     exec("COMMIT");
   } catch (...) {
-    sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
-    sqlite3_exec(db_, "DETACH DATABASE shard", nullptr, nullptr, nullptr);
+    rollback(*db_);
+    try {
+      exec("DETACH DATABASE shard");
+    } catch (const std::exception&) {
+    }
     throw;
   }
   exec("DETACH DATABASE shard");
@@ -435,12 +357,12 @@ std::size_t SweepDatabase::merge(const fs::path& shard) {
 void SweepDatabase::write_csv(const fs::path& file) const {
   std::vector<std::string> axes;
   {
-    Statement s(db_, "SELECT axis FROM axes ORDER BY position", file_);
+    SqliteStatement s = db_->prepare("SELECT axis FROM axes ORDER BY position");
     while (s.next()) axes.push_back(s.text(0));
   }
   std::map<std::pair<std::int64_t, std::string>, std::string> values;
   {
-    Statement s(db_, "SELECT cell, axis, value FROM cell_values", file_);
+    SqliteStatement s = db_->prepare("SELECT cell, axis, value FROM cell_values");
     while (s.next()) values[{s.integer(0), s.text(1)}] = s.text(2);
   }
   sdk::AtomicFile out(file);
@@ -448,11 +370,10 @@ void SweepDatabase::write_csv(const fs::path& file) const {
   o << "run_id,variant,cell";
   for (const auto& a : axes) o << ',' << csv_field(a);
   o << ",seed,status,metric,value,unit\n";
-  Statement s(db_,
-              "SELECT r.run_id, r.variant, r.cell, r.seed, r.status, m.metric, m.value, m.unit "
-              "FROM runs r LEFT JOIN metrics m ON m.run_id = r.run_id ORDER BY r.position, "
-              "m.metric",
-              file_);
+  SqliteStatement s = db_->prepare(
+      "SELECT r.run_id, r.variant, r.cell, r.seed, r.status, m.metric, m.value, m.unit "
+      "FROM runs r LEFT JOIN metrics m ON m.run_id = r.run_id ORDER BY r.position, "
+      "m.metric");
   while (s.next()) {
     const std::int64_t cell = s.integer(2);
     o << s.text(0) << ',' << csv_field(s.text(1)) << ',' << cell;

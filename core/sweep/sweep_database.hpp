@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
@@ -13,7 +14,9 @@
 
 #include "sweep/sweep_spec.hpp"
 
-struct sqlite3;
+namespace vertisim::storage {
+class SqliteDatabase;
+}
 
 namespace vertisim::sweep {
 
@@ -89,7 +92,7 @@ class SweepDatabase {
  private:
   void exec(const std::string& sql) const;
   std::filesystem::path file_;
-  sqlite3* db_ = nullptr;
+  std::unique_ptr<storage::SqliteDatabase> db_;
 };
 
 }  // namespace vertisim::sweep

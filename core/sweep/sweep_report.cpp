@@ -2,8 +2,9 @@
 // documented schema of sweep.sqlite (docs/sweep.md), and the figures through the Python module.
 #include "sweep/sweep_report.hpp"
 
+#include "storage/sqlite_database.hpp"
+
 #include <spawn.h>
-#include <sqlite3.h>
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -34,56 +35,23 @@ namespace fs = std::filesystem;
 
 class Database {
  public:
-  explicit Database(fs::path path) : path_(std::move(path)) {
-    std::error_code ec;
-    if (!fs::is_regular_file(path_, ec))
-      throw std::runtime_error("sweep report: no sweep database '" + path_.string() +
-                               "' (no such file)");
-    if (sqlite3_open_v2(path_.c_str(), &db_, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
-      const std::string why = db_ ? sqlite3_errmsg(db_) : "out of memory";
-      sqlite3_close(db_);
-      throw std::runtime_error("sweep report: cannot open '" + path_.string() + "': " + why);
-    }
-  }
-  ~Database() { sqlite3_close(db_); }
-  Database(const Database&) = delete;
-  Database& operator=(const Database&) = delete;
+  explicit Database(fs::path path) : path_(std::move(path)), db_(open(path_)) {}
 
   [[noreturn]] void fail(const std::string& what) const {
     throw std::runtime_error("sweep report: '" + path_.string() +
                              "' is not a sweep database: " + what);
   }
 
-  class Row {
-   public:
-    explicit Row(sqlite3_stmt* s) : s_(s) {}
-    bool null(int c) const { return sqlite3_column_type(s_, c) == SQLITE_NULL; }
-    std::string text(int c) const {
-      const auto* p = sqlite3_column_text(s_, c);
-      return p ? std::string(reinterpret_cast<const char*>(p),
-                             static_cast<std::size_t>(sqlite3_column_bytes(s_, c)))
-               : std::string();
-    }
-    std::int64_t integer(int c) const { return sqlite3_column_int64(s_, c); }
-    double real(int c) const { return sqlite3_column_double(s_, c); }
-
-   private:
-    sqlite3_stmt* s_;
-  };
+  using Row = storage::SqliteStatement;
 
   template <class F>
   void each(const std::string& sql, F&& f) const {
-    sqlite3_stmt* s = nullptr;
-    if (sqlite3_prepare_v2(db_, sql.c_str(), -1, &s, nullptr) != SQLITE_OK) {
-      const std::string why = sqlite3_errmsg(db_);
-      sqlite3_finalize(s);
-      fail(why);
+    try {
+      Row s = db_.prepare(sql);
+      while (s.next()) f(static_cast<const Row&>(s));
+    } catch (const std::runtime_error& e) {
+      fail(e.what());
     }
-    int rc = SQLITE_ROW;
-    while ((rc = sqlite3_step(s)) == SQLITE_ROW) f(Row(s));
-    const std::string why = rc == SQLITE_DONE ? "" : sqlite3_errmsg(db_);
-    sqlite3_finalize(s);
-    if (rc != SQLITE_DONE) fail(why);
   }
 
   // Fails naming the first table or column of `reads` the database lacks.
@@ -101,8 +69,16 @@ class Database {
   }
 
  private:
+  static storage::SqliteDatabase open(const fs::path& path) {
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec))
+      throw std::runtime_error("sweep report: no sweep database '" + path.string() +
+                               "' (no such file)");
+    return storage::SqliteDatabase(path, storage::SqliteDatabase::Mode::read_only,
+                                   "sweep report: database");
+  }
   fs::path path_;
-  sqlite3* db_ = nullptr;
+  storage::SqliteDatabase db_;
 };
 
 // A JSON list of strings (the `metrics` key): the strings, or nullopt when it is not one.
@@ -219,7 +195,7 @@ Sweep read_sweep(const fs::path& file) {
   db.each("SELECT run_id, variant, cell, seed, status, error FROM runs ORDER BY position, run_id",
           [&](const Database::Row& r) {
             s.runs.push_back({r.text(0), r.text(1), r.integer(2), r.integer(3), r.text(4),
-                              r.null(5) ? std::string() : r.text(5)});
+                              r.is_null(5) ? std::string() : r.text(5)});
           });
   std::set<std::string> ok;
   for (const Run& r : s.runs)
@@ -231,7 +207,7 @@ Sweep read_sweep(const fs::path& file) {
       [&](const Database::Row& r) {
         const std::string metric = r.text(1);
         all_metrics.insert(metric);
-        if (!s.units.count(metric) && !r.null(3)) s.units[metric] = r.text(3);
+        if (!s.units.count(metric) && !r.is_null(3)) s.units[metric] = r.text(3);
         if (ok.count(r.text(0))) s.values[r.text(0)][metric] = r.real(2);
       });
   const std::string listed = s.keys.count("metrics") ? s.keys["metrics"] : "";

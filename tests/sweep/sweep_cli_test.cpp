@@ -217,12 +217,18 @@ TEST(SweepCli, ACrashingPluginFailsOnlyItsOwnRuns) {
   for (const char* ok :
        {"calm 1", "calm 2", "calm 3", "segfault 1", "segfault 3", "abort 2", "exit 2", "exit 3"})
     EXPECT_EQ(by[ok], "ok|") << ok;
+  // The run's error names the signal and the plugin call that raised it.
   EXPECT_NE(by["segfault 2"].find("failed|killed by signal 11"), std::string::npos)
+      << by["segfault 2"];
+  EXPECT_NE(by["segfault 2"].find("in plugin wind.crashing (plugins.wind) during wind"),
+            std::string::npos)
       << by["segfault 2"];
   EXPECT_NE(by["abort 1"].find("failed|killed by signal 6"), std::string::npos) << by["abort 1"];
   EXPECT_NE(by["abort 3"].find("failed|killed by signal 6"), std::string::npos) << by["abort 3"];
-  // exit(0) from inside a plugin: the process "succeeded" but never finished its run.
-  EXPECT_NE(by["exit 1"].find("failed|the run wrote no result file"), std::string::npos)
+  // exit(0) from inside a plugin is an error of its own (exit status 70), never a success.
+  EXPECT_NE(by["exit 1"].find("failed|exited with 70: vertisim: fatal: plugin wind.crashing "
+                              "(plugins.wind) during wind called exit()"),
+            std::string::npos)
       << by["exit 1"];
   // The ok runs have their metrics; the failed ones none, and their logs are kept.
   EXPECT_EQ(query(out / "sweep.sqlite", "SELECT count(DISTINCT run_id) FROM metrics").front(), "8");

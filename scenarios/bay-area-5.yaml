@@ -56,7 +56,7 @@ fleet:
 planning:
   step: 15 min
   soc_levels: 8
-  max_wait: 15 min
+  max_wait: 15 min      # the trip-formation wait: the planner's flight demand and dispatch.on_demand
   limit_parking: true
 
 plugins:
@@ -84,8 +84,7 @@ plugins:
         - {from: SCZ, to: SFO, passengers_per_day: 50}
   dispatch:
     plugin: dispatch.on_demand
-    params:
-      max_wait: 15 min
+    params:                 # trips leave after planning.max_wait (15 min), the one trip wait
       charge_to: 90 %
       top_up_below: 60 %
       keep_ready: 1

@@ -1,6 +1,6 @@
 # The paper's two-vertiport route: Monterey (A) and a vertiport B 80 miles away on the 13° course.
 # The paper's on-demand heuristic flies it: a trip leaves when 4 passengers wait for it or the
-# first of them has waited 5 minutes; an aircraft that lacks the energy charges first; with none
+# first of them has waited 5 minutes (planning.max_wait); an aircraft that lacks the energy charges first; with none
 # at the origin, one is repositioned. Change the distance or the wind from the command line, e.g.
 #   vertisim run scenarios/monterey.yaml --set network.vertiports.1.from.distance="120 mi"
 #   vertisim run scenarios/monterey.yaml --set plugins.wind.params.speed="40 mph"
@@ -37,7 +37,8 @@ fleet:
 planning:
   step: 5 min
   soc_levels: 32
-  max_wait: 5 min
+  max_wait: 5 min       # a trip leaves when 4 passengers wait or the first has waited this long:
+                        # the planner's flight demand and dispatch.on_demand share this one rule
   limit_parking: true   # the plan keeps each vertiport within its parking pads
 
 plugins:
@@ -55,7 +56,6 @@ plugins:
   dispatch:
     plugin: dispatch.on_demand   # the paper's heuristic (dispatch.first_available is the minimal one)
     params:
-      max_wait: 5 min       # a trip leaves when 4 passengers wait or the first has waited this long
       charge_to: 90 %       # the taper makes the last 10 % slow (almost 2 h more to full)
       top_up_below: 60 %    # ready idle aircraft below this top up where a charger is free
       keep_ready: 1         # a top-up leaves at least one ready aircraft idle at the vertiport

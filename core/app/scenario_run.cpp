@@ -3,9 +3,11 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <map>
 #include <tuple>
 
@@ -72,6 +74,32 @@ plugin::PluginInstance<Interface> create(const plugin::PluginCatalog& catalog,
   const sdk::PluginContext context{params, plugin::make_plugin_log(logger), info, choice.instance,
                                    streams.seed_for("plugin:" + choice.instance)};
   return catalog.create<Interface>(choice.name, context, choice.mark);
+}
+
+// The dispatch policy as the scenario chooses it, with the scenario's trip-formation wait: a
+// policy that declares `max_wait` gets trip_wait_s() there (see scenario_run.hpp).
+config::PluginChoice dispatch_choice(const plugin::PluginCatalog& catalog,
+                                     const config::Scenario& scenario) {
+  config::PluginChoice choice = scenario.dispatch;
+  const double wait_s = trip_wait_s(scenario);
+  if (choice.params.find("max_wait")) {
+    spdlog::warn(
+        "{}.max_wait is deprecated: the trip-formation wait is the scenario's planning.max_wait, "
+        "shared by the planner's flight demand and the dispatch policy; this run uses {} s for "
+        "both (set planning.max_wait instead)",
+        choice.params_path, wait_s);
+    return choice;
+  }
+  const plugin::PluginInfo* info = catalog.find(choice.name);
+  if (info && choice.params.type == sdk::ParamNode::Type::map &&
+      std::any_of(info->parameters.begin(), info->parameters.end(),
+                  [](const plugin::ParamInfo& p) { return p.name == "max_wait"; })) {
+    char buf[64];
+    const auto end = std::to_chars(buf, buf + sizeof buf, wait_s).ptr;
+    choice.params.set("max_wait",
+                      sdk::ParamNode::make_scalar(std::string(buf, end) + " s", choice.mark));
+  }
+  return choice;
 }
 
 void check_demand(const std::vector<sdk::PassengerRequest>& passengers, const config::Scenario& s,
@@ -173,6 +201,14 @@ std::vector<sdk::PassengerRequest> generate_passengers(const config::Scenario& s
   return passengers;
 }
 
+double trip_wait_s(const config::Scenario& scenario) {
+  if (scenario.dispatch.params.find("max_wait")) {
+    const sdk::Params alias(scenario.dispatch.params, scenario.dispatch.params_path);
+    return alias.quantity("max_wait", "5 min", {0.0, std::numeric_limits<double>::infinity()});
+  }
+  return scenario.planning.max_wait_s;
+}
+
 ScenarioPlugins load_plugins(const plugin::PluginCatalog& catalog, const config::Scenario& scenario,
                              bool with_planner) {
   ScenarioPlugins p;
@@ -181,7 +217,8 @@ ScenarioPlugins load_plugins(const plugin::PluginCatalog& catalog, const config:
   p.aircraft = create<sdk::AircraftModel>(catalog, scenario, info, scenario.aircraft, p.loggers);
   p.charger = create<sdk::ChargerModel>(catalog, scenario, info, scenario.charger, p.loggers);
   p.demand = create<sdk::DemandModel>(catalog, scenario, info, scenario.demand, p.loggers);
-  p.dispatch = create<sdk::DispatchPolicy>(catalog, scenario, info, scenario.dispatch, p.loggers);
+  p.dispatch = create<sdk::DispatchPolicy>(catalog, scenario, info,
+                                           dispatch_choice(catalog, scenario), p.loggers);
   const bool needs_plan =
       p.dispatch.call("needs_plan", [](const sdk::DispatchPolicy& d) { return d.needs_plan(); });
   if (scenario.planner) {
@@ -198,8 +235,8 @@ ScenarioPlugins load_plugins(const plugin::PluginCatalog& catalog, const config:
 void reload_dispatch(const plugin::PluginCatalog& catalog, const config::Scenario& scenario,
                      ScenarioPlugins& plugins) {
   plugins.dispatch.reset();
-  plugins.dispatch = create<sdk::DispatchPolicy>(catalog, scenario, scenario.info(),
-                                                 scenario.dispatch, plugins.loggers);
+  plugins.dispatch = create<sdk::DispatchPolicy>(
+      catalog, scenario, scenario.info(), dispatch_choice(catalog, scenario), plugins.loggers);
 }
 
 sdk::PlanningInputs planning_inputs(const config::Scenario& scenario, ScenarioPlugins& plugins,
@@ -227,7 +264,7 @@ sdk::PlanningInputs planning_inputs(const config::Scenario& scenario, ScenarioPl
       plugins.aircraft.call("spec", [](const sdk::AircraftModel& a) { return a.spec(); });
   std::vector<int> demand = network::aggregate_flight_demand(
       passengers, static_cast<int>(scenario.network.vertiports.size()), grid.steps, grid.step_s,
-      spec.seats, scenario.planning.max_wait_s);
+      spec.seats, trip_wait_s(scenario));
   const plugin::GuardedWind wind(*plugins.wind, plugins.wind.name(), plugins.wind.instance());
   const plugin::GuardedAircraft aircraft(plugins.aircraft);
   std::optional<network::EngineFlights> engine;

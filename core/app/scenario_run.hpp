@@ -51,6 +51,13 @@ struct ScenarioPlugins {
   ~ScenarioPlugins();
 };
 
+// The scenario's one trip-formation wait (sdk::TripRule::max_wait_s): `planning.max_wait`, used
+// by the planner's flight demand and handed to the dispatch policy, which gets it as its
+// `max_wait` parameter when it declares one. A `max_wait` written in the policy's own params is
+// the deprecated alias of planning.max_wait: it then replaces it for both, and loading the
+// plugins warns.
+double trip_wait_s(const config::Scenario& scenario);
+
 // Creates and configures every plugin the scenario names; throws sdk::ParamError or
 // plugin::PluginError on the first problem.
 // The planner is created when the scenario names one, when `with_planner`, or when the dispatch

@@ -10,62 +10,7 @@ namespace vertisim::network {
 
 std::vector<FormedFlight> form_flights(const std::vector<sdk::PassengerRequest>& requests,
                                        int vertiports, int seats, double max_wait_s, int* skipped) {
-  if (seats < 1) throw std::invalid_argument("form_flights: seats must be >= 1");
-  if (!std::isfinite(max_wait_s) || max_wait_s < 0.0)
-    throw std::invalid_argument("form_flights: max_wait must be a finite time >= 0");
-  if (vertiports < 1) throw std::invalid_argument("form_flights: vertiports must be >= 1");
-  const auto n = static_cast<std::size_t>(vertiports);
-  // Request indices per (origin, destination), in arrival order (stable for equal times).
-  std::vector<std::vector<int>> by_pair(n * n);
-  int bad = 0;
-  for (std::size_t i = 0; i < requests.size(); ++i) {
-    const auto& r = requests[i];
-    if (r.origin < 0 || r.origin >= vertiports || r.destination < 0 ||
-        r.destination >= vertiports || r.origin == r.destination ||
-        !std::isfinite(r.arrival_time_s)) {
-      ++bad;
-      continue;
-    }
-    by_pair[static_cast<std::size_t>(r.origin) * n + static_cast<std::size_t>(r.destination)]
-        .push_back(static_cast<int>(i));
-  }
-  if (skipped) *skipped = bad;
-
-  std::vector<FormedFlight> flights;
-  for (std::size_t pair = 0; pair < by_pair.size(); ++pair) {
-    auto& ids = by_pair[pair];
-    std::stable_sort(ids.begin(), ids.end(), [&](int a, int b) {
-      return requests[static_cast<std::size_t>(a)].arrival_time_s <
-             requests[static_cast<std::size_t>(b)].arrival_time_s;
-    });
-    std::size_t i = 0;
-    while (i < ids.size()) {
-      FormedFlight f;
-      f.origin = static_cast<int>(pair / n);
-      f.destination = static_cast<int>(pair % n);
-      f.first_arrival_s = requests[static_cast<std::size_t>(ids[i])].arrival_time_s;
-      const double deadline = f.first_arrival_s + max_wait_s;
-      std::size_t j = i;
-      while (j < ids.size() && static_cast<int>(j - i) < seats &&
-             requests[static_cast<std::size_t>(ids[j])].arrival_time_s <= deadline) {
-        f.members.push_back(ids[j]);
-        ++j;
-      }
-      f.passengers = static_cast<int>(j - i);
-      f.formed_s = f.passengers == seats
-                       ? requests[static_cast<std::size_t>(ids[j - 1])].arrival_time_s
-                       : deadline;
-      flights.push_back(std::move(f));
-      i = j;
-    }
-  }
-  std::stable_sort(flights.begin(), flights.end(),
-                   [](const FormedFlight& a, const FormedFlight& b) {
-                     if (a.formed_s != b.formed_s) return a.formed_s < b.formed_s;
-                     if (a.origin != b.origin) return a.origin < b.origin;
-                     return a.destination < b.destination;
-                   });
-  return flights;
+  return sdk::form_trips(requests, vertiports, sdk::TripRule{seats, max_wait_s}, skipped);
 }
 
 std::vector<int> aggregate_flight_demand(const std::vector<sdk::PassengerRequest>& requests,

@@ -1,37 +1,24 @@
 #pragma once
 // Flight demand from passenger demand (paper §V-A, docs/optimizer.md): the flights that form when
-// passengers for one destination wait at one vertiport and a flight leaves as soon as `seats` of
-// them wait or the first of them has waited `max_wait_s` — with an unlimited fleet. The optimizer
-// reads its f_ij^t from aggregate_flight_demand(); dispatch.on_demand applies the same rule in
-// the simulation (where the fleet is limited and a formed trip may wait for an aircraft).
-//
-// The rule, per (origin, destination), passengers in arrival order:
-//   a group opens with the first passenger not yet assigned, at its arrival time t0;
-//   the following passengers join while fewer than `seats` are in the group and they arrive no
-//   later than t0 + max_wait_s (an arrival at exactly the deadline joins);
-//   the flight forms when the group is full — at the arrival of its `seats`-th passenger — or
-//   else at the deadline t0 + max_wait_s.
-// max_wait_s = 0 makes every passenger (or every set of simultaneous arrivals, up to `seats`) a
-// flight of its own.
+// passengers for one destination wait at one vertiport, by the project's one trip-formation rule
+// (sdk::TripRule, vertisim/sdk/trip_formation.hpp, which states it) — with an unlimited fleet.
+// The optimizer reads its f_ij^t from aggregate_flight_demand(); dispatch.on_demand applies the
+// same rule in the simulation (where the fleet is limited and a formed trip may wait for an
+// aircraft); both take the wait from the scenario's `planning.max_wait`.
 
 #include <vector>
 
 #include "vertisim/sdk/demand_model.hpp"
+#include "vertisim/sdk/trip_formation.hpp"
 
 namespace vertisim::network {
 
-struct FormedFlight {
-  int origin = 0;
-  int destination = 0;
-  double formed_s = 0.0;         // when the flight forms (it may depart then)
-  double first_arrival_s = 0.0;  // arrival of its first passenger
-  int passengers = 0;
-  std::vector<int> members;  // indices into the request list, in arrival order
-};
+using FormedFlight = sdk::FormedTrip;
 
-// Every flight the rule forms, sorted by (formed_s, origin, destination). Requests with an
-// unknown vertiport index or origin == destination are skipped (counted in `skipped` when given).
-// Throws std::invalid_argument for seats < 1 or a negative / non-finite max_wait_s.
+// sdk::form_trips with the rule of `seats` and `max_wait_s`: every flight the rule forms, sorted
+// by (formed_s, origin, destination). Requests with an unknown vertiport index or origin ==
+// destination are skipped (counted in `skipped` when given). Throws std::invalid_argument for
+// seats < 1 or a negative / non-finite max_wait_s.
 std::vector<FormedFlight> form_flights(const std::vector<sdk::PassengerRequest>& requests,
                                        int vertiports, int seats, double max_wait_s,
                                        int* skipped = nullptr);

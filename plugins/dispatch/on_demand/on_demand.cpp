@@ -10,7 +10,6 @@ namespace vertisim::plugins {
 using sdk::AircraftState;
 
 namespace {
-constexpr double kEps = 1e-6;  // s: the host's clock has ms ticks
 constexpr double kReadinessPeriodS = 600.0;
 }  // namespace
 
@@ -21,6 +20,7 @@ struct OnDemandDispatch::Round {
   sdk::CommandSink& commands;
   int ports = 0;
   int seats = 0;
+  sdk::TripRule rule;
   double now = 0.0;
   double reserve = 0.0;
   std::vector<sdk::AircraftStatus> fleet;
@@ -57,7 +57,8 @@ sdk::ParamSpecList OnDemandDispatch::parameters() {
   using K = sdk::ParamKind;
   static constexpr sdk::ParamSpec specs[] = {
       {"max_wait", K::quantity, "min", "5 min", ">= 0",
-       "longest wait of a trip's first passenger before it leaves with fewer than `seats`"},
+       "set by the host to the scenario's `planning.max_wait` (the one trip-formation wait); "
+       "a value here is a deprecated alias of it"},
       {"charge_to", K::fraction, "", "100 %", "(0, 1]", "target SoC of every charge and top-up"},
       {"top_up_below", K::fraction, "", "60 %", "[0, `charge_to`]",
        "a ready idle aircraft below this SoC tops up where a charger is free"},
@@ -118,6 +119,7 @@ void OnDemandDispatch::on_event(const sdk::NetworkEvent& event, const sdk::Netwo
   Round r{view, commands};
   r.ports = static_cast<int>(view.network().vertiports.size());
   r.seats = view.aircraft_spec().seats;
+  r.rule = sdk::TripRule{r.seats, p_.max_wait_s};
   r.now = view.now_s();
   r.reserve = view.aircraft_spec().reserve_soc;
   const auto pairs = static_cast<std::size_t>(r.ports) * static_cast<std::size_t>(r.ports);
@@ -138,10 +140,13 @@ void OnDemandDispatch::on_event(const sdk::NetworkEvent& event, const sdk::Netwo
         const int queued = view.waiting_passengers(o, d);
         const int waiting = queued - covered;
         if (waiting <= 0) break;
-        bool due = waiting >= r.seats;
+        // The project's trip rule (sdk::TripRule): full, or the first has waited max_wait; a
+        // backlog behind a trip already provided for leaves only when full.
+        bool due = r.rule.full(waiting);
         if (covered == 0 && !due) {
-          const double deadline = view.longest_waiting_since_s(o, d) + p_.max_wait_s;
-          due = r.now >= deadline - kEps;
+          const double first = view.longest_waiting_since_s(o, d);
+          const double deadline = r.rule.deadline_s(first);
+          due = r.rule.deadline_reached(first, r.now);
           double& asked = wake_requested_[static_cast<std::size_t>(o * r.ports + d)];
           if (!due && !(asked == deadline)) {
             commands.wake_at(deadline);
@@ -246,8 +251,7 @@ bool OnDemandDispatch::reposition_to(Round& r, int o) {
       if (d == v) continue;
       const int w = r.view.waiting_passengers(v, d);
       if (w == 0) continue;
-      const bool on_time = r.now >= r.view.longest_waiting_since_s(v, d) + p_.max_wait_s - kEps;
-      if (w >= r.seats || on_time) due += (w + r.seats - 1) / r.seats;
+      if (r.rule.due(w, r.view.longest_waiting_since_s(v, d), r.now)) due += r.rule.trips(w);
     }
     const int spare = ready - due;
     if (spare > best_spare) {

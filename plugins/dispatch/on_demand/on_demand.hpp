@@ -1,12 +1,12 @@
 #pragma once
 // dispatch.on_demand: the paper's on-demand heuristic (§IV-A), acting only through the
-// host-validated commands. Its trip rule is the one network::form_flights applies for the
-// planner (core/network/flight_demand.hpp).
+// host-validated commands. Its trip rule is the project's one, sdk::TripRule
+// (vertisim/sdk/trip_formation.hpp), which the planner's flight demand applies too.
 //
 // Trips. Passengers waiting at origin o for destination d form a trip when `seats` of them wait
-// or the first of them has waited `max_wait` (the rule of network::form_flights; a wake_at()
-// is requested for the moment the oldest reaches the maximum, so the trip leaves on time even if
-// nothing else happens). For a due trip, in this order:
+// or the first of them has waited `max_wait` (sdk::TripRule::due; a wake_at() is requested for
+// the moment the oldest reaches the maximum, so the trip leaves on time even if nothing else
+// happens). For a due trip, in this order:
 //   1. Fly: the idle aircraft at o whose SoC covers the flight with that load plus the reserve
 //      (and `energy_margin`) flies it, boarding up to `seats` passengers; among several, the one
 //      with the most charge (then the lowest id). An aircraft is never sent where no parking
@@ -33,7 +33,9 @@
 // event.
 //
 // Parameters:
-//   max_wait:      5 min   longest wait of the first passenger of a trip (plain number: min)
+//   max_wait:      the host sets it to the scenario's planning.max_wait (default 5 min), the one
+//                  trip-formation wait of the scenario; giving it here is a deprecated alias of
+//                  planning.max_wait (plain number: min)
 //   charge_to:     100 %   target SoC of every charge
 //   top_up_below:  60 %    ready idle aircraft below this SoC top up
 //   keep_ready:    1       ready idle aircraft a top-up leaves at its vertiport
@@ -44,6 +46,7 @@
 #include <vector>
 
 #include "vertisim/sdk/dispatch_policy.hpp"
+#include "vertisim/sdk/trip_formation.hpp"
 
 namespace vertisim::plugins {
 

@@ -7,7 +7,8 @@
 // lacks the energy charges to `charge_to` where a charger is free. No repositioning.
 //
 // Parameters:
-//   max_wait:  5 min   plain numbers read in minutes
+//   max_wait:  5 min   the host sets it to the scenario's planning.max_wait, the project's one
+//                      trip-formation wait (vertisim/sdk/trip_formation.hpp)
 //   charge_to: 100 %   target SoC of every charge (a fraction: 1.0 or "100 %")
 
 #include <cstdint>

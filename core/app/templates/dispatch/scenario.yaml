@@ -2,6 +2,5 @@
 plugins:
   dispatch:
     plugin: @NAME@
-    params:
-      max_wait: 5 min   # a trip leaves when the seats are full or the first has waited this long
+    params:             # max_wait comes from the scenario's planning.max_wait (the trip wait)
       charge_to: 90 %   # target SoC of every charge

@@ -35,6 +35,12 @@ constexpr Range kPositiveCount{1.0, static_cast<double>(INT_MAX)};
 
 constexpr std::string_view kDefaultStart = "2019-01-01";
 constexpr std::string_view kDefaultHorizon = "24 h";
+// Upper bounds of the scenario's quantities: a horizon (and any duration in it) of at most 366
+// days, a route of at most 20 000 km (half the Earth's circumference), a planning step of at
+// most a day.
+constexpr double kMaxDuration = 366.0 * 86400.0;
+constexpr double kMaxDistance = 2.0e7;
+constexpr double kMaxPlanningStep = 86400.0;
 constexpr std::string_view kDefaultWind = "wind.calm";
 
 std::string in_quotes(std::string_view s) {
@@ -200,7 +206,8 @@ GeoPoint read_relative_position(const Params& vp, const std::vector<Params>& all
               suggestion(ref, earlier_ids, "earlier vertiports"));
   }
   const double course = from.require_quantity("course", Dimension::angle, "deg");
-  const double distance = from.require_quantity("distance", Dimension::length, "m", {1.0, kInf});
+  const double distance =
+      from.require_quantity("distance", Dimension::length, "m", {1.0, kMaxDistance});
   return geo::destination(earlier.vertiports[*index].position, course, distance);
 }
 
@@ -256,10 +263,10 @@ void read_network(const Params& net, NetworkInfo& out, std::vector<VertiportOper
     o.layout = vp.string("layout", "");
     if (const ParamNode* l = vp.node().find("layout")) o.layout_mark = l->mark;
     o.fato_pads_given = vp.has("fato_pads");
-    if (vp.has("taxi_out")) o.taxi_out_s = vp.quantity("taxi_out", "30 s", {0.0, kInf});
-    if (vp.has("taxi_in")) o.taxi_in_s = vp.quantity("taxi_in", "30 s", {0.0, kInf});
+    if (vp.has("taxi_out")) o.taxi_out_s = vp.quantity("taxi_out", "30 s", {0.0, kMaxDuration});
+    if (vp.has("taxi_in")) o.taxi_in_s = vp.quantity("taxi_in", "30 s", {0.0, kMaxDuration});
     if (vp.has("fato_separation"))
-      o.fato_separation_s = vp.quantity("fato_separation", "30 s", {0.0, kInf});
+      o.fato_separation_s = vp.quantity("fato_separation", "30 s", {0.0, kMaxDuration});
     ops.push_back(std::move(o));
     out.vertiports.push_back(std::move(v));
   }
@@ -336,12 +343,12 @@ void read_operations(const Params& root, Scenario& s) {
   if (!ops) return;
   accept_keys(*ops, {"boarding", "deboarding", "drain", "taxi_out", "taxi_in", "fato_separation",
                      "arrivals_first"});
-  s.operations.boarding_s = ops->quantity("boarding", "120 s", {0.0, kInf});
-  s.operations.deboarding_s = ops->quantity("deboarding", "120 s", {0.0, kInf});
-  s.operations.drain_s = ops->quantity("drain", "3600 s", {0.0, kInf});
-  s.operations.taxi_out_s = ops->quantity("taxi_out", "30 s", {0.0, kInf});
-  s.operations.taxi_in_s = ops->quantity("taxi_in", "30 s", {0.0, kInf});
-  s.operations.fato_separation_s = ops->quantity("fato_separation", "30 s", {0.0, kInf});
+  s.operations.boarding_s = ops->quantity("boarding", "120 s", {0.0, kMaxDuration});
+  s.operations.deboarding_s = ops->quantity("deboarding", "120 s", {0.0, kMaxDuration});
+  s.operations.drain_s = ops->quantity("drain", "3600 s", {0.0, kMaxDuration});
+  s.operations.taxi_out_s = ops->quantity("taxi_out", "30 s", {0.0, kMaxDuration});
+  s.operations.taxi_in_s = ops->quantity("taxi_in", "30 s", {0.0, kMaxDuration});
+  s.operations.fato_separation_s = ops->quantity("fato_separation", "30 s", {0.0, kMaxDuration});
   s.operations.arrivals_first = ops->boolean("arrivals_first", true);
 }
 
@@ -358,7 +365,7 @@ void read_planning(const Params& root, const fs::path& base_dir, Scenario& s) {
   const auto planning = root.optional_child("planning");
   if (!planning) return;
   accept_keys(*planning, {"step", "soc_levels", "max_wait", "limit_parking", "plan"});
-  s.planning.step_s = planning->quantity("step", "5 min", {1.0, kInf});
+  s.planning.step_s = planning->quantity("step", "5 min", {1.0, kMaxPlanningStep});
   const double steps = s.horizon_s / s.planning.step_s;
   if (std::abs(steps - std::round(steps)) > 1e-9 || std::round(steps) < 1) {
     planning->fail("step",
@@ -368,7 +375,7 @@ void read_planning(const Params& root, const fs::path& base_dir, Scenario& s) {
                    "choose a step that divides the horizon, e.g. 5 min for 24 h");
   }
   s.planning.soc_levels = static_cast<int>(planning->integer("soc_levels", 32, {1.0, 1000.0}));
-  s.planning.max_wait_s = planning->quantity("max_wait", "5 min", {0.0, kInf});
+  s.planning.max_wait_s = planning->quantity("max_wait", "5 min", {0.0, kMaxDuration});
   s.planning.limit_parking = planning->boolean("limit_parking", true);
   const std::string plan = planning->string("plan", "");
   if (!plan.empty()) {
@@ -430,7 +437,7 @@ Scenario parse(ParamNode document, const std::string& file_label, const fs::path
       root.fail("start", "fractional seconds are not supported in " + in_quotes(start));
     s.start_unix_s = static_cast<std::int64_t>(*t);
   }
-  s.horizon_s = root.quantity("horizon", kDefaultHorizon, {1e-3, kInf});
+  s.horizon_s = root.quantity("horizon", kDefaultHorizon, {1e-3, kMaxDuration});
 
   read_network(root.child("network"), s.network, s.vertiport_operations);
   read_fleet(root.child("fleet"), s.network, s.fleet);

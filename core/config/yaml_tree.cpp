@@ -277,13 +277,43 @@ sdk::ParamNode load_yaml_file(const std::filesystem::path& file) {
     throw ParamError(SourceMark{label, 0, 0}, "",
                      std::string("cannot read file: ") + std::strerror(errno));
   }
-  std::ostringstream text;
-  text << in.rdbuf();
+  // Read in chunks, at most kMaxYamlFileBytes, and stop at the first NUL byte: a device such as
+  // /dev/zero or a binary file is refused after a few kilobytes, not read to exhaustion.
+  std::string text;
+  char chunk[1 << 16];
+  int line = 1;
+  std::size_t line_start = 0;  // offset in the file of the current line's first byte
+  while (in) {
+    in.read(chunk, sizeof chunk);
+    const auto got = static_cast<std::size_t>(in.gcount());
+    if (got == 0) break;
+    const void* nul = std::memchr(chunk, '\0', got);
+    const std::size_t scan =
+        nul ? static_cast<std::size_t>(static_cast<const char*>(nul) - chunk) : got;
+    for (std::size_t i = 0; i < scan; ++i)
+      if (chunk[i] == '\n') {
+        ++line;
+        line_start = text.size() + i + 1;
+      }
+    if (nul != nullptr) {
+      const auto column = static_cast<int>(text.size() + scan - line_start) + 1;
+      throw ParamError(SourceMark{label, line, column}, "",
+                       "cannot read file: it contains a NUL byte (a binary file or a device?)",
+                       "expected a YAML text file");
+    }
+    if (text.size() + got > kMaxYamlFileBytes)
+      throw ParamError(SourceMark{label, 0, 0}, "",
+                       "cannot read file: it is larger than " +
+                           std::to_string(kMaxYamlFileBytes >> 20) +
+                           " MiB, the limit for a scenario or study file",
+                       "expected a YAML file of a few kilobytes");
+    text.append(chunk, got);
+  }
   if (in.bad()) {
     throw ParamError(SourceMark{label, 0, 0}, "",
                      std::string("cannot read file: ") + std::strerror(errno));
   }
-  return parse_yaml(text.str(), label);
+  return parse_yaml(text, label);
 }
 
 std::string to_yaml(const sdk::ParamNode& node) {

@@ -15,6 +15,7 @@
 // - Syntax errors are sdk::ParamError "<file>:<line>:<col>: <key.path>: invalid YAML: <message>",
 //   the key path being where the parser was when it failed.
 
+#include <cstddef>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -26,8 +27,14 @@ namespace vertisim::config {
 // Parses one YAML document. `file_label` goes into every SourceMark ("scenarios/a.yaml", "--set").
 sdk::ParamNode parse_yaml(std::string_view text, const std::string& file_label);
 
+// The largest scenario or study file load_yaml_file() reads (16 MiB; the shipped ones are a few
+// kilobytes).
+inline constexpr std::size_t kMaxYamlFileBytes = std::size_t{16} << 20;
+
 // Reads and parses `file`; the label of the marks is `file` as given. A missing or unreadable
-// file is a ParamError naming the file and the reason.
+// file, one larger than kMaxYamlFileBytes or one holding a NUL byte (a binary file, a device
+// such as /dev/zero) is a ParamError naming the file and the reason; reading stops at the
+// first NUL or past the limit.
 sdk::ParamNode load_yaml_file(const std::filesystem::path& file);
 
 // Emits `node` as block-style YAML (short lists and maps of scalars in flow style). Parsing the

@@ -17,11 +17,18 @@ using Tick = std::int64_t;
 /// Number of ticks in one second.
 inline constexpr Tick kTicksPerSecond = 1000;
 
+/// The largest time to_ticks() represents exactly enough to round: 2^53 ticks (about 285 000
+/// years); beyond it, and for infinities, to_ticks() saturates.
+inline constexpr Tick kMaxTicks = Tick{1} << 53;
+
 /// Converts a time or duration in seconds to ticks, rounding to the nearest tick (halfway cases
-/// away from zero, as std::llround). The result is unspecified if seconds is not finite or out of
-/// the range of Tick.
+/// away from zero, as std::llround). Saturates at ±kMaxTicks beyond that range (so +inf and a
+/// horizon of 1e300 s are "never", not undefined behaviour); NaN gives kMaxTicks.
 inline Tick to_ticks(double seconds) {
-  return static_cast<Tick>(std::llround(seconds * static_cast<double>(kTicksPerSecond)));
+  const double ms = seconds * static_cast<double>(kTicksPerSecond);
+  if (!(ms < static_cast<double>(kMaxTicks))) return kMaxTicks;
+  if (!(ms > -static_cast<double>(kMaxTicks))) return -kMaxTicks;
+  return static_cast<Tick>(std::llround(ms));
 }
 
 /// Converts ticks to seconds. Exact for |ticks| < 2^53.

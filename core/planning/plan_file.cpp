@@ -81,10 +81,21 @@ sdk::PlanningInputs read_inputs(const sdk::Params& p) {
   p.allow({"index"});
   in.vertiports = static_cast<int>(p.require_integer("vertiports", {1.0, 1e4}));
   in.steps = static_cast<int>(p.require_integer("steps", {1.0, 1e6}));
-  in.step_s = p.require_number("step_s", {1e-3, kInf});
+  // A step of at most a day (as the scenario's planning.step), a day of at most 366 days.
+  in.step_s = p.require_quantity("step_s", sdk::Dimension::time, "s", {1e-3, 86400.0});
+  if (!(in.step_s * in.steps <= 366.0 * 86400.0))
+    p.fail("steps", std::to_string(in.steps) + " steps of " + std::to_string(in.step_s) +
+                        " s span more than 366 days");
   in.soc_levels = static_cast<int>(p.require_integer("soc_levels", {1.0, 1e4}));
-  in.reserve_soc = p.require_number("reserve_soc", {0.0, 1.0});
-  in.level_soc = p.require_number("level_soc", {1e-9, 1.0});
+  // The levels run from the reserve (level 0) to a full battery (level soc_levels).
+  in.reserve_soc = p.require_number("reserve_soc", {0.0, 0.99});
+  in.level_soc = p.require_number("level_soc", {1e-6, 1.0});
+  if (const double top = in.reserve_soc + in.soc_levels * in.level_soc; std::abs(top - 1.0) > 1e-6)
+    p.fail("level_soc",
+           "reserve_soc + soc_levels x level_soc is " + std::to_string(top) +
+               ", expected 1 (the top level is a full battery)",
+           "level_soc = (1 - reserve_soc) / soc_levels = " +
+               std::to_string((1.0 - in.reserve_soc) / in.soc_levels));
   const long long cells = static_cast<long long>(in.vertiports) * in.vertiports * in.steps;
   in.flight_demand = ints(p, "flight_demand", cells, 0, 1e9);
   in.flight_steps = ints(p, "flight_steps", cells, 0, 1e9);

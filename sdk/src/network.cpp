@@ -19,9 +19,14 @@ int require_vertiport(const NetworkInfo& network, std::string_view id, const Sou
     known += (known.empty() ? "" : ", ") + v.id;
   }
   std::string hint;
-  if (const auto guess = closest_match(id, ids)) hint = "did you mean '" + *guess + "'? ";
+  if (const auto guess = id.size() <= 120 ? closest_match(id, ids) : std::nullopt)
+    hint = "did you mean '" + *guess + "'? ";
   hint += ids.empty() ? "(there are no vertiports)" : "(vertiports: " + known + ")";
-  throw ParamError(where, key_path, "unknown vertiport '" + std::string(id) + "'", hint);
+  // A huge id (a bad data file) is quoted clipped: the message stays one short line.
+  const std::string shown = id.size() > 120 ? std::string(id.substr(0, 120)) + "... (" +
+                                                  std::to_string(id.size()) + " characters)"
+                                            : std::string(id);
+  throw ParamError(where, key_path, "unknown vertiport '" + shown + "'", hint);
 }
 
 }  // namespace vertisim::sdk

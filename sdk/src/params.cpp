@@ -71,8 +71,18 @@ const char* to_string(ParamNode::Type type) {
 
 namespace {
 
+// A message part of more than 1000 characters, clipped: an error stays one readable line
+// whatever a reader quotes into it.
+std::string clip_part(const std::string& s) {
+  constexpr std::size_t kMax = 1000;
+  if (s.size() <= kMax) return s;
+  return s.substr(0, kMax) + "... (" + std::to_string(s.size()) + " characters)";
+}
+
 std::string format_error(const SourceMark& mark, const std::string& key_path,
-                         const std::string& problem, const std::string& hint) {
+                         const std::string& raw_problem, const std::string& raw_hint) {
+  const std::string problem = clip_part(raw_problem);
+  const std::string hint = clip_part(raw_hint);
   std::string out;
   out += mark.file.empty() ? std::string("<input>") : mark.file;
   if (mark.line > 0) out += ":" + std::to_string(mark.line) + ":" + std::to_string(mark.column);
@@ -83,7 +93,13 @@ std::string format_error(const SourceMark& mark, const std::string& key_path,
   return out;
 }
 
+// A value as quoted in a message; one of more than 120 characters is clipped (with its length),
+// so that a huge value does not make a huge error line.
 std::string quoted(std::string_view s) {
+  constexpr std::size_t kMax = 120;
+  if (s.size() > kMax)
+    return "'" + std::string(s.substr(0, kMax)) + "... (" + std::to_string(s.size()) +
+           " characters)'";
   return "'" + std::string(s) + "'";
 }
 
@@ -399,7 +415,8 @@ double read_quantity(const ParamNode& n, const std::string& path, Dimension dime
   std::string why;
   const auto q = parse_quantity(n.scalar, dimension, plain_unit, &why);
   if (!q)
-    throw ParamError(n.mark, path, "expected " + expected + ", found " + quoted(n.scalar), why);
+    throw ParamError(n.mark, path, "expected " + expected + ", found " + quoted(n.scalar),
+                     n.scalar.size() > 120 ? std::string() : why);  // `why` quotes it in full
   if (dimension == Dimension::dimensionless)
     check_range(n, path, q->value_si, range);
   else

@@ -91,8 +91,8 @@ TEST(Cli, PluginsDescribeMarkdownPrintsOnlyTheTable) {
                 "| key | kind / unit | default | range | meaning |\n|---|---|---|---|---|\n", 0),
             0u)
       << r.output;
-  EXPECT_NE(r.output.find("| `time_limit` | time (s) | `60 s` | > 0 | wall clock, model building "
-                          "included |\n"),
+  EXPECT_NE(r.output.find("| `time_limit` | time (s) | `60 s` | (0, 1e6] s | wall clock, model "
+                          "building included |\n"),
             std::string::npos)
       << r.output;
   EXPECT_NE(

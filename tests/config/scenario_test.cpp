@@ -381,8 +381,12 @@ TEST(ScenarioErrors, OutOfRange) {
   EXPECT_EQ(error_in(replace(kValid, "size: 8", "size: 0")),
             "s.yaml:17:9: fleet.size: value 0 is out of range; expected between 1 and 2147483647");
   EXPECT_EQ(error_in(replace(kValid, "horizon: 24 h", "horizon: 0 h")),
-            "s.yaml:5:10: horizon: value 0 h is out of range; expected at least 2.77778e-07 h "
-            "(0.001 s)");
+            "s.yaml:5:10: horizon: value 0 h is out of range; expected between 2.77778e-07 and "
+            "8784 h (0.001 and 31622400 s)");
+  // Issue 14: 1e300 s reached integer casts in the kernel and the demand models.
+  EXPECT_EQ(error_in(replace(kValid, "horizon: 24 h", "horizon: 1e300 s")),
+            "s.yaml:5:10: horizon: value 1e300 s is out of range; expected between 0.001 and "
+            "31622400 s");
   EXPECT_EQ(error_in(replace(kValid, "fato_pads: 1", "fato_pads: 0")),
             "s.yaml:11:18: network.vertiports.0.fato_pads: value 0 is out of range; expected "
             "between 1 and 2147483647");
@@ -394,7 +398,7 @@ TEST(ScenarioErrors, OutOfRange) {
   EXPECT_EQ(
       error_in(replace(kValid, "distance: 80 mi", "distance: 0 mi")),
       "s.yaml:15:54: network.vertiports.1.from.distance: value 0 mi is out of range; expected "
-      "at least 0.000621371 mi (1 m)");
+      "between 0.000621371 and 12427.4 mi (1 and 2e+07 m)");
   EXPECT_EQ(error_in(replace(kValid, "chargers: 6", "chargers: 9")),
             "s.yaml:13:17: network.vertiports.0.chargers: 9 chargers but only 8 parking pads; "
             "each charger serves one parking pad: chargers must be at most parking_pads");

@@ -165,6 +165,25 @@ TEST(YamlTree, LoadFileErrorsNameTheFileAndTheReason) {
   EXPECT_EQ(root.find("a")->mark.file, good.string());
 }
 
+// A device or a binary file is refused at its first NUL byte, a huge text at the size limit:
+// neither is read to the end (`vertisim validate /dev/zero` used to read gigabytes).
+TEST(YamlTree, LoadFileRefusesBinaryAndHugeFiles) {
+  EXPECT_EQ(error_of([] { load_yaml_file("/dev/zero"); }),
+            "/dev/zero:1:1: cannot read file: it contains a NUL byte (a binary file or a "
+            "device?); expected a YAML text file");
+  const testing::TempDir dir;
+  const auto binary = dir.write("bin.yaml", std::string("a: 1\nb: x") + '\0' + "y\n");
+  EXPECT_EQ(error_of([&] { load_yaml_file(binary); }),
+            binary.string() +
+                ":2:5: cannot read file: it contains a NUL byte (a binary file or a device?); "
+                "expected a YAML text file");
+  const auto huge = dir.write("huge.yaml", "a: '" + std::string(kMaxYamlFileBytes, 'x') + "'\n");
+  EXPECT_EQ(error_of([&] { load_yaml_file(huge); }),
+            huge.string() +
+                ": cannot read file: it is larger than 16 MiB, the limit for a scenario or study "
+                "file; expected a YAML file of a few kilobytes");
+}
+
 TEST(YamlTree, ToYamlRoundTrips) {
   const std::string text =
       "name: monterey\n"

@@ -98,6 +98,16 @@ TEST(WindBasic, ConstantErrors) {
                                                             {"speed", scalar("1")},
                                                             {"from", scalar("0")}})})}})),
                sdk::ParamError);
+  // Issue 14: directions and altitudes of 1e300 were accepted.
+  EXPECT_THROW(
+      test::configure(w, map({{"speed", scalar("25 mph")}, {"from", scalar("1e300 deg")}})),
+      sdk::ParamError);
+  EXPECT_THROW(test::configure(w, map({{"levels", seq({map({{"altitude", scalar("1e300 ft")},
+                                                            {"speed", scalar("1")},
+                                                            {"from", scalar("0")}})})}})),
+               sdk::ParamError);
+  EXPECT_NO_THROW(
+      test::configure(w, map({{"speed", scalar("25 mph")}, {"from", scalar("-360 deg")}})));
 }
 
 }  // namespace

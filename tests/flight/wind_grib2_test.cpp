@@ -130,11 +130,14 @@ TEST(WindGrib2, CropMissingComponentAndNoMessages) {
   EXPECT_EQ(cropped.field().lons().size(), 3u);
   EXPECT_NEAR(query(cropped, 36.25, -121.75, 0).east, 1.0 + 1 + 10, 1e-3);
 
+  // Bad GRIB2 data is bad input: a ParamError (exit 2) on the `file` key, with the GRIB2 file
+  // and message number in its text.
   Grib2Wind none;
   try {
     test::configure(none, map({{"file", scalar(f.path())}, {"level", scalar("10")}}));
     FAIL();
-  } catch (const std::runtime_error& e) {
+  } catch (const sdk::ParamError& e) {
+    EXPECT_EQ(e.key_path(), "plugins.test.params.file") << e.what();
     EXPECT_NE(std::string(e.what()).find("no UGRD/VGRD messages at heightAboveGround 10"),
               std::string::npos)
         << e.what();
@@ -147,7 +150,7 @@ TEST(WindGrib2, CropMissingComponentAndNoMessages) {
   try {
     test::configure(none, map({{"file", scalar(g.path())}, {"level", scalar("80")}}));
     FAIL();
-  } catch (const std::runtime_error& e) {
+  } catch (const sdk::ParamError& e) {
     EXPECT_NE(std::string(e.what()).find(g.path() + ": message 2: a second UGRD"),
               std::string::npos)
         << e.what();
@@ -158,12 +161,14 @@ TEST(WindGrib2, CropMissingComponentAndNoMessages) {
   try {
     test::configure(none, map({{"file", scalar(h.path())}, {"level", scalar("80")}}));
     FAIL();
-  } catch (const std::runtime_error& e) {
+  } catch (const sdk::ParamError& e) {
     EXPECT_NE(std::string(e.what()).find("UGRD but no VGRD"), std::string::npos) << e.what();
   }
   EXPECT_THROW(
       test::configure(none, map({{"file", scalar("/nonexistent.grib2")}, {"level", scalar("80")}})),
-      std::runtime_error);
+      sdk::ParamError);
+  EXPECT_THROW(test::configure(none, map({{"file", scalar("/dev/zero")}, {"level", scalar("80")}})),
+               sdk::ParamError);
   EXPECT_THROW(test::configure(none, map({{"file", scalar(f.path())}})), sdk::ParamError);
 }
 

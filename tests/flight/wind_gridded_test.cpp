@@ -2,10 +2,18 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numbers>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "test_support.hpp"
+#include "vertisim/sdk/params.hpp"
 #include "wind_csv.hpp"
 #include "wind_time.hpp"
 
@@ -229,6 +237,166 @@ TEST(WindGridded, MissingFileAndParams) {
   EXPECT_THROW(
       test::configure(w, map({{"file", scalar(f.path())}, {"interpolation", scalar("cubic")}})),
       sdk::ParamError);
+}
+
+// The cell index of scattered points finds exactly the neighbours a full scan finds (ties to
+// the lower index), for queries inside, between and far outside the points, near the poles and
+// across the date line.
+TEST(WindGridded, ScatteredIndexMatchesAFullScan) {
+  std::uint64_t state = 12345;
+  const auto uniform = [&] {  // splitmix64 -> [0, 1)
+    std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
+  };
+  struct Patch {
+    double lat0, lat1, lon0, lon1;
+  };
+  for (const Patch& patch :
+       {Patch{36.0, 38.0, -123.0, -121.0}, Patch{85.0, 90.0, -180.0, 180.0},
+        Patch{-10.0, 10.0, 170.0, 190.0}, Patch{36.0, 36.001, -122.0, -120.0}}) {
+    std::vector<sdk::GeoPoint> points;
+    for (int h = 0; h < 3000; ++h)
+      points.push_back({patch.lat0 + (patch.lat1 - patch.lat0) * uniform(),
+                        patch.lon0 + (patch.lon1 - patch.lon0) * uniform()});
+    points.push_back(points[17]);  // an exact tie at distance 0 from a query on it
+    const std::vector<sdk::GeoPoint> kept = points;
+    windfield::WindField f = windfield::WindField::scattered(points, {0.0}, {0.0});
+    for (std::size_t h = 0; h < kept.size(); ++h)
+      f.set(0, 0, h, sdk::WindVector{static_cast<double>(h), 0.0});
+    for (int k : {1, 4, 16}) {
+      f.set_neighbors(k);
+      for (int q = 0; q < 400; ++q) {
+        sdk::GeoPoint p{};
+        if (q == 0) {
+          p = kept[17];
+        } else if (q % 10 == 0) {  // far away
+          p = {-60.0 + 120.0 * uniform(), -180.0 + 360.0 * uniform()};
+        } else {
+          p = {patch.lat0 + (patch.lat1 - patch.lat0) * (1.2 * uniform() - 0.1),
+               patch.lon0 + (patch.lon1 - patch.lon0) * (1.2 * uniform() - 0.1)};
+          p.lat_deg = std::clamp(p.lat_deg, -90.0, 90.0);
+        }
+        // The full scan.
+        const double d2r = std::numbers::pi / 180.0;
+        const auto unit = [&](sdk::GeoPoint g) {
+          return std::array<double, 3>{std::cos(g.lat_deg * d2r) * std::cos(g.lon_deg * d2r),
+                                       std::cos(g.lat_deg * d2r) * std::sin(g.lon_deg * d2r),
+                                       std::sin(g.lat_deg * d2r)};
+        };
+        const auto u = unit(p);
+        std::vector<std::pair<double, std::size_t>> all;
+        for (std::size_t h = 0; h < kept.size(); ++h) {
+          const auto v = unit(kept[h]);
+          const double dx = v[0] - u[0], dy = v[1] - u[1], dz = v[2] - u[2];
+          all.push_back({dx * dx + dy * dy + dz * dz, h});
+        }
+        std::sort(all.begin(), all.end());
+        double expected = 0.0;
+        if (k == 1 || all[0].first < 2.5e-14) {
+          expected = static_cast<double>(all[0].second);
+        } else {
+          double sum = 0.0;
+          for (int i = 0; i < k; ++i) {
+            expected += static_cast<double>(all[static_cast<std::size_t>(i)].second) /
+                        all[static_cast<std::size_t>(i)].first;
+            sum += 1.0 / all[static_cast<std::size_t>(i)].first;
+          }
+          expected /= sum;
+        }
+        EXPECT_NEAR(f.sample(p, 0.0, 0.0).east, expected, 1e-6 * std::max(1.0, expected))
+            << "k " << k << ", query " << q << " at " << p.lat_deg << ", " << p.lon_deg;
+      }
+    }
+  }
+}
+
+// A point that is not a finite latitude and longitude is refused before it reaches the index
+// (NaN extents would never size its cells).
+TEST(WindGridded, ScatteredPointsMustBeFinite) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const sdk::GeoPoint& bad :
+       {sdk::GeoPoint{nan, 0.0}, sdk::GeoPoint{0.0, nan}, sdk::GeoPoint{91.0, 0.0},
+        sdk::GeoPoint{0.0, std::numeric_limits<double>::infinity()}})
+    EXPECT_THROW(windfield::WindField::scattered({{36.0, -122.0}, bad}, {0.0}, {0.0}),
+                 std::invalid_argument);
+}
+
+// Out-of-range values in a wind CSV are bad input: a ParamError naming file, line, column and
+// the column's name, with the range and its unit.
+TEST(WindGridded, OutOfRangeValuesAreRefusedWithTheirRange) {
+  const std::string head = "time,lat,lon,altitude[ft],speed[mph],direction\n";
+  const std::string row = "2019-01-01T00:00Z,36,-122,1500,20,226\n";
+  struct Case {
+    std::string body, line_col, words;
+  };
+  const Case cases[] = {
+      {"2019-01-01T00:00Z,36,999,1500,20,226\n",
+       ":2:22: column 'lon': ", "value 999 is out of range; expected [-180, 360] deg"},
+      {"2019-01-01T00:00Z,36,-122,1e300,20,226\n",
+       ":2:27: column 'altitude': ", "expected [-500, 50000] m"},
+      {"2019-01-01T00:00Z,36,-122,1500,20,1e300\n",
+       ":2:35: column 'direction': ", "expected [-360, 360] deg"},
+      {"2019-01-01T00:00Z,36,-122,1500,1e300,226\n",
+       ":2:32: column 'speed': ", "expected [0, 200] m/s"},
+      {"1e300,36,-122,1500,20,226\n", ":2:1: column 'time': ", "expected a time from 1900-01-01"},
+      {"2019-01-01T00:00Z,91,-122,1500,20,226\n",
+       ":2:19: column 'lat': ", "expected [-90, 90] deg"},
+  };
+  for (const Case& c : cases) {
+    test::TempFile f(".csv", head + c.body);
+    GriddedWind w;
+    try {
+      test::configure(w, map({{"file", scalar(f.path())}}));
+      ADD_FAILURE() << "accepted: " << c.body;
+    } catch (const sdk::ParamError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(f.path() + c.line_col), std::string::npos) << what;
+      EXPECT_NE(what.find(c.words), std::string::npos) << what;
+    }
+  }
+  test::TempFile ok(".csv", head + row);
+  GriddedWind w;
+  EXPECT_NO_THROW(test::configure(w, map({{"file", scalar(ok.path())}})));
+}
+
+// Limits on the input: a line beyond 4096 characters stops the reader at once (a binary file
+// such as /dev/zero has no line end at all), and quoted values are clipped in messages.
+TEST(WindGridded, LongLinesAndHugeFieldsGiveShortMessages) {
+  {
+    test::TempFile f(".csv", "time,lat,lon,u,v\n" + std::string(100000, 'x') + "\n");
+    GriddedWind w;
+    try {
+      test::configure(w, map({{"file", scalar(f.path())}}));
+      ADD_FAILURE();
+    } catch (const sdk::ParamError& e) {
+      EXPECT_NE(std::string(e.what()).find(":2:1: line longer than 4096 characters"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+  {
+    test::TempFile f(
+        ".csv", "time,lat,lon,u,v\n2019-01-01T00:00Z,36,-122," + std::string(4000, '7') + "x,1\n");
+    GriddedWind w;
+    try {
+      test::configure(w, map({{"file", scalar(f.path())}}));
+      ADD_FAILURE();
+    } catch (const sdk::ParamError& e) {
+      const std::string what = e.what();
+      EXPECT_LT(what.size(), 400u) << what;
+      EXPECT_NE(what.find("(4001 characters)"), std::string::npos) << what;
+    }
+  }
+  GriddedWind w;
+  try {
+    test::configure(w, map({{"file", scalar("/dev/zero")}}));
+    ADD_FAILURE();
+  } catch (const sdk::ParamError& e) {
+    EXPECT_NE(std::string(e.what()).find("/dev/zero:1:1: line longer than"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(WindGridded, SeveralYearsOfHourlyData) {

@@ -275,6 +275,18 @@ TEST(FleetMilp, ModelFileIsWrittenAsMps) {
   const sdk::Plan bad = solve_fleet_milp(in, opt);
   EXPECT_EQ(bad.status, sdk::PlanStatus::error);
   EXPECT_NE(bad.message.find("/nonexistent-folder/model.mps"), std::string::npos) << bad.message;
+
+  // A folder: the rename fails, and the cleanup after it must not turn that into success.
+  const fs::path folder = fs::temp_directory_path() / "vertisim-fleet-milp-model-folder";
+  fs::create_directories(folder);
+  opt.model_file = folder.string();
+  const sdk::Plan into_folder = solve_fleet_milp(in, opt);
+  EXPECT_EQ(into_folder.status, sdk::PlanStatus::error);
+  EXPECT_NE(into_folder.message.find("could not write the model"), std::string::npos)
+      << into_folder.message;
+  EXPECT_TRUE(fs::is_empty(folder));
+  EXPECT_FALSE(fs::exists(folder.string() + ".part"));
+  fs::remove_all(folder);
 }
 
 // The coarse pass (K/2 levels, lifted to K) only supplies a first schedule: with and without it

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <initializer_list>
 #include <string>
 #include <utility>
@@ -76,6 +77,18 @@ TEST(FleetMilpPlanner, RejectsBadParameters) {
   EXPECT_THROW(configure(planner, params_map({{"time_limit", "0 s"}})), sdk::ParamError);
   EXPECT_THROW(configure(planner, params_map({{"threads", "0"}})), sdk::ParamError);
   EXPECT_THROW(configure(planner, params_map({{"time_limt", "5 s"}})), sdk::ParamError);  // typo
+  EXPECT_THROW(configure(planner, params_map({{"time_limit", "1e300 s"}})), sdk::ParamError);
+  // model_file naming a folder is refused when configured, with the folder named.
+  const std::filesystem::path folder =
+      std::filesystem::temp_directory_path() / "vertisim-planner-model-folder";
+  std::filesystem::create_directories(folder);
+  try {
+    configure(planner, params_map({{"model_file", folder.string()}}));
+    ADD_FAILURE() << "a folder was accepted as model_file";
+  } catch (const sdk::ParamError& e) {
+    EXPECT_NE(std::string(e.what()).find("is a folder, not a file"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(folder);
 }
 
 TEST(FleetMilpPlanner, PlansAndVerifies) {

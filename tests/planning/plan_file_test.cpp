@@ -215,5 +215,42 @@ TEST(PlanFile, PlanningInputsReadBackAsWritten) {
   fs::remove(file);
 }
 
+// Values the reader used to accept (issue 14): a reserve of 100 %, levels of 100 %, a step of
+// 1e300 s. Each is a located ParamError naming the key, with the range.
+TEST(PlanFile, PlanningInputsOutOfRangeAreRefused) {
+  const sdk::PlanningInputs in = small_plan().inputs;
+  std::ostringstream out;
+  write_planning_inputs_json(in, out);
+  const std::string good = out.str();
+  struct Case {
+    std::string key, value, words;
+  };
+  const Case cases[] = {
+      {"reserve_soc", "1", "reserve_soc: value 1 is out of range; expected between 0 and 0.99"},
+      {"level_soc", "1", "level_soc: reserve_soc + soc_levels x level_soc is 4.2"},
+      {"step_s", "1e300",
+       "step_s: value 1e300 is out of range; expected between 0.001 and "
+       "86400 s"},
+      {"step_s", "0.0001", "step_s: value 0.0001 is out of range"},
+  };
+  for (const Case& c : cases) {
+    std::string text = good;
+    const std::string key = "\"" + c.key + "\": ";
+    const std::size_t at = text.find(key);
+    ASSERT_NE(at, std::string::npos) << c.key;
+    const std::size_t end = text.find_first_of(",\n", at + key.size());
+    text.replace(at + key.size(), end - at - key.size(), c.value);
+    const fs::path file = write("bad-inputs.json", text);
+    try {
+      read_planning_inputs_json(file);
+      ADD_FAILURE() << c.key << " = " << c.value << " accepted";
+    } catch (const sdk::ParamError& e) {
+      EXPECT_NE(std::string(e.what()).find(c.words), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(file.string() + ":"), std::string::npos) << e.what();
+    }
+    fs::remove(file);
+  }
+}
+
 }  // namespace
 }  // namespace vertisim::planning

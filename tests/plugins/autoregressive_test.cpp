@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
+#include <stdexcept>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -270,6 +272,22 @@ TEST(AutoregressiveDemand, SameSeedSameArrivalsOtherSeedOthers) {
                          return x.arrival_time_s == y.arrival_time_s;
                        });
   EXPECT_TRUE(differs);
+}
+
+// A horizon of 1e300 s used to reach integer casts (undefined behaviour, no passengers).
+TEST(AutoregressiveDemand, HorizonBeyondTenYearsIsRefused) {
+  const auto net = network({"A", "B"});
+  AutoregressiveDemand demand;
+  configure(demand, params_map({}), 1);
+  for (double horizon : {1e300, std::numeric_limits<double>::infinity(), 3661.0 * 86400.0}) {
+    try {
+      demand.generate(net, horizon);
+      ADD_FAILURE() << horizon;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("(10 years)"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_TRUE(demand.generate(net, std::numeric_limits<double>::quiet_NaN()).empty());
 }
 
 TEST(AutoregressiveDemand, SortedWellFormedAndShorterHorizonsArePrefixes) {

@@ -191,6 +191,41 @@ TEST_F(CsvDemandTest, BadRowsAreOneLocatedError) {
                 "time,origin,destination");
 }
 
+// A 20 MB field gives a one-line message of a few dozen characters, found after reading 4 KB of
+// it; a long field within the line limit is clipped where the message quotes it.
+TEST_F(CsvDemandTest, HugeFieldsGiveShortMessages) {
+  const std::string h = "time,origin,destination\n";
+  const std::string f = file();
+  EXPECT_EQ(error(h + "1,A," + std::string(20'000'000, 'B') + "\n"),
+            f + ":2:1: the line is longer than 4096 characters, the reader's limit; expected rows "
+                "such as 75.5,A,B");
+  const std::string message = error(h + std::string(3000, '7') + "x,A,B\n");
+  EXPECT_LT(message.size(), 400u) << message;
+  EXPECT_NE(message.find(":2:1: cannot read the time '7777"), std::string::npos) << message;
+  EXPECT_NE(message.find("... (3001 characters)'"), std::string::npos) << message;
+  const std::string same =
+      error(h + "1," + std::string(3000, 'A') + "," + std::string(3000, 'A') + "\n");
+  EXPECT_LT(same.size(), 300u) << same;
+  // A folder or a device is refused on the `file` key / at its first line.
+  EXPECT_NE(error("").find("the file has no header line"), std::string::npos);
+  CsvDemand demand;
+  try {
+    configure(demand, params_map({{"file", dir_.string()}}), 1, scenario());
+    ADD_FAILURE();
+  } catch (const sdk::ParamError& e) {
+    EXPECT_NE(std::string(e.what()).find("is a folder, not an arrivals file"), std::string::npos)
+        << e.what();
+  }
+  try {
+    configure(demand, params_map({{"file", "/dev/zero"}}), 1, scenario());
+    ADD_FAILURE();
+  } catch (const sdk::ParamError& e) {
+    EXPECT_NE(std::string(e.what()).find("/dev/zero:1:1: the line is longer than 4096"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST_F(CsvDemandTest, ErrorMarkNamesFileRowAndColumn) {
   try {
     load("time,origin,destination\n1,A,B\n2, A ,  Bx\n");

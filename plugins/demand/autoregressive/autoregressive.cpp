@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 namespace vertisim::plugins {
@@ -10,6 +12,7 @@ namespace {
 
 constexpr double kHour = 3600.0;
 constexpr int kHoursPerDay = 24;
+constexpr double kMaxHorizonS = 3660.0 * 86400.0;  // 10 years
 
 // A uniform draw in [0, 1) from the top 53 bits of the engine.
 double uniform(std::mt19937_64& engine) {
@@ -192,10 +195,16 @@ std::vector<sdk::PassengerRequest> AutoregressiveDemand::generate(const sdk::Net
   }
 
   std::vector<sdk::PassengerRequest> out;
-  if (!(horizon_s > 0.0) || !std::isfinite(horizon_s)) return out;
+  if (!(horizon_s > 0.0)) return out;
+  // The hour count and the reservation below are integer casts: a horizon beyond any run (the
+  // scenario allows 366 days) is refused, not cast.
+  if (!(horizon_s <= kMaxHorizonS))
+    throw std::invalid_argument("demand.autoregressive: the horizon (" + std::to_string(horizon_s) +
+                                " s) exceeds " + std::to_string(kMaxHorizonS) +
+                                " s (10 years), the longest this model generates");
   double expected = 0.0;
   for (const Direction& d : directions) expected += d.per_day * horizon_s / 86400.0;
-  out.reserve(static_cast<std::size_t>(expected * 1.1) + 16);
+  out.reserve(static_cast<std::size_t>(std::min(expected * 1.1, 1e8)) + 16);
   for (const Direction& d : directions)
     generate_direction(d.origin, d.destination, d.per_day, *d.profile, horizon_s, out);
   std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) {

@@ -18,6 +18,41 @@ namespace {
 
 namespace fs = std::filesystem;
 
+constexpr std::size_t kMaxQuoted = 60;  // characters of a value quoted in a message
+
+// A value quoted in a message, clipped: a huge field does not make a huge message.
+std::string clip(std::string_view s) {
+  if (s.size() <= kMaxQuoted) return std::string(s);
+  return std::string(s.substr(0, kMaxQuoted)) + "... (" + std::to_string(s.size()) + " characters)";
+}
+
+// One line (without '\n') of at most CsvDemand::kMaxLineBytes characters into `out`; false at
+// the end of the input. Returns through `too_long` / `too_big` instead of reading on when the
+// line or the input (counted in `total`) passes its limit.
+bool read_line(std::istream& in, std::string& out, std::size_t& total, bool& too_long,
+               bool& too_big) {
+  out.clear();
+  std::streambuf* sb = in.rdbuf();
+  if (sb == nullptr) return false;
+  while (true) {
+    const int c = sb->sbumpc();
+    if (c == std::char_traits<char>::eof()) {
+      in.setstate(std::ios::eofbit);
+      return !out.empty();
+    }
+    if (++total > CsvDemand::kMaxFileBytes) {
+      too_big = true;
+      return true;
+    }
+    if (c == '\n') return true;
+    if (out.size() >= CsvDemand::kMaxLineBytes) {
+      too_long = true;
+      return true;
+    }
+    out.push_back(static_cast<char>(c));
+  }
+}
+
 struct Field {
   std::string text;
   int column = 0;  // 1-based, where the field starts in the line
@@ -114,6 +149,13 @@ void CsvDemand::configure(const sdk::PluginContext& context) {
   file_ = path.lexically_normal().string();
   rows_.clear();
 
+  std::error_code ec;
+  if (fs::is_directory(path, ec))
+    params.fail("file", "'" + file_ + "' is a folder, not an arrivals file");
+  if (const auto size = fs::file_size(path, ec); !ec && size > kMaxFileBytes)
+    params.fail("file", "'" + file_ + "' has " + std::to_string(size >> 20) +
+                            " MiB, beyond the reader's limit of " +
+                            std::to_string(kMaxFileBytes >> 20) + " MiB");
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     const int error = errno;
@@ -132,8 +174,19 @@ void CsvDemand::configure(const sdk::PluginContext& context) {
   bool header_seen = false;
   double previous_time = 0.0;
   int previous_line = 0;  // 0: no row yet
-  while (std::getline(in, text)) {
+  std::size_t total_bytes = 0;
+  bool too_long = false, too_big = false;
+  while (read_line(in, text, total_bytes, too_long, too_big)) {
     ++line_number;
+    if (too_big)
+      fail(line_number, 1,
+           "the file is larger than " + std::to_string(kMaxFileBytes >> 20) +
+               " MiB, the reader's limit");
+    if (too_long)
+      fail(line_number, 1,
+           "the line is longer than " + std::to_string(kMaxLineBytes) +
+               " characters, the reader's limit",
+           "expected rows such as 75.5,A,B");
     if (!text.empty() && text.back() == '\r') text.pop_back();
     if (line_number == 1 && text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);  // UTF-8 BOM
     const std::string_view content = trim(text);
@@ -152,7 +205,8 @@ void CsvDemand::configure(const sdk::PluginContext& context) {
                                                       : nullptr;
         if (slot == nullptr) continue;
         if (*slot >= 0)
-          fail(line_number, fields[i].column, "column '" + fields[i].text + "' appears twice");
+          fail(line_number, fields[i].column,
+               "column '" + clip(fields[i].text) + "' appears twice");
         *slot = static_cast<int>(i);
       }
       for (const auto& [index, name] : {std::pair{time_index, "time"},
@@ -187,17 +241,18 @@ void CsvDemand::configure(const sdk::PluginContext& context) {
     if (looks_like_date(t)) {
       std::string why;
       const auto utc = sdk::parse_utc_time(t, &why, sdk::UtcReason::without_text);
-      if (!utc) fail(line_number, time_field.column, "cannot read the date-time '" + t + "'", why);
+      if (!utc)
+        fail(line_number, time_field.column, "cannot read the date-time '" + clip(t) + "'", why);
       row.time_s = *utc - start;
     } else {
       double value = 0.0;
       const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
       if (ec != std::errc() || end != t.data() + t.size())
-        fail(line_number, time_field.column, "cannot read the time '" + t + "'",
+        fail(line_number, time_field.column, "cannot read the time '" + clip(t) + "'",
              "expected seconds since the scenario start (e.g. 75.5) or an ISO-8601 UTC "
              "date-time (e.g. 2019-07-01T06:30:00Z)");
       if (!std::isfinite(value))
-        fail(line_number, time_field.column, "the time '" + t + "' is not a finite number");
+        fail(line_number, time_field.column, "the time '" + clip(t) + "' is not a finite number");
       row.time_s = value;
     }
     if (row.time_s < 0.0)
@@ -218,7 +273,7 @@ void CsvDemand::configure(const sdk::PluginContext& context) {
       fail(line_number, destination_field.column, "the destination is missing");
     if (row.origin == row.destination)
       fail(line_number, destination_field.column,
-           "origin and destination are both '" + row.origin + "'");
+           "origin and destination are both '" + clip(row.origin) + "'");
     previous_time = row.time_s;
     previous_line = line_number;
     rows_.push_back(std::move(row));

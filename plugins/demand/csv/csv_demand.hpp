@@ -24,13 +24,16 @@
 // missing or extra field, an unreadable or non-finite time, a time before the previous row's,
 // before the scenario start or not before the horizon, an unknown vertiport id (with the
 // closest id as a suggestion), origin equal to destination. The file is read and checked in
-// configure(); ids and the horizon, which need the network, in generate().
+// configure(); ids and the horizon, which need the network, in generate(). Limits: a file of at
+// most kMaxFileBytes and lines of at most kMaxLineBytes characters (a longer one stops the
+// reader at once); values quoted in messages are clipped to 60 characters.
 //
 // Parameters:
 //   file: arrivals.csv   required; a relative path is resolved against the folder of the
 //                        scenario file (ScenarioInfo::source_file), or the working directory
 //                        for a scenario built in code
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -40,6 +43,9 @@ namespace vertisim::plugins {
 
 class CsvDemand final : public sdk::DemandModel {
  public:
+  static constexpr std::size_t kMaxFileBytes = std::size_t{1} << 30;  // 1 GiB
+  static constexpr std::size_t kMaxLineBytes = 4096;                  // characters per line
+
   // The declared parameters (`vertisim plugins --describe`).
   static sdk::ParamSpecList parameters();
   void configure(const sdk::PluginContext& context) override;

@@ -183,15 +183,25 @@ bool write_model(OsiClpSolverInterface& solver, const std::vector<int>& integers
     return false;
   }
   if (!std::filesystem::exists(written, ec)) return false;
-  std::filesystem::rename(written, file, ec);
-  if (ec) std::filesystem::remove(written, ec);
-  return !ec;
+  std::error_code renamed;
+  std::filesystem::rename(written, file, renamed);
+  if (renamed) {  // e.g. `file` is a folder; the cleanup's own outcome must not hide this
+    std::error_code ignored;
+    std::filesystem::remove(written, ignored);
+    return false;
+  }
+  return true;
 }
 
-void load_arc_model(const sdk::PlanningInputs& in, const MilpOptions& opt, CbcLogHandler& handler,
-                    ArcModel& a, MilpReport& rep, const sdk::Log& log) {
+bool load_arc_model(const sdk::PlanningInputs& in, const MilpOptions& opt, CbcLogHandler& handler,
+                    ArcModel& a, MilpReport& rep, const sdk::Log& log, const Deadline& deadline) {
   const Clock::time_point b0 = Clock::now();
-  a.bm = build_model(in, opt);
+  a.bm = build_model(in, opt, deadline);
+  if (a.bm.out_of_time) {
+    a.bm = BuiltModel{};
+    rep.build_s += seconds_since(b0);
+    return false;
+  }
   ColumnModel& m = a.bm.m;
   rep.charge_columns_removed = a.bm.charge_columns_removed;
   rep.plan.rows = m.rows();
@@ -215,6 +225,7 @@ void load_arc_model(const sdk::PlanningInputs& in, const MilpOptions& opt, CbcLo
              " columns (" + std::to_string(m.integers.size()) + " integer), " +
              std::to_string(a.bm.charge_columns_removed) +
              " dominated charge sessions removed; built in " + fmt("%.3f s", rep.build_s));
+  return true;
 }
 
 Schedule arc_schedule(const ColumnModel& m, const std::vector<double>& x) {

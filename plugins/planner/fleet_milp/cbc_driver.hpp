@@ -88,9 +88,11 @@ struct ArcModel {
 
 // Builds the model for `in` and `opt` and loads it into a.solver, integer columns marked and
 // messages routed to `handler`. Fills rep.charge_columns_removed, rep.plan.rows / columns /
-// integer_columns and adds the time to rep.build_s.
-void load_arc_model(const sdk::PlanningInputs& in, const MilpOptions& opt, CbcLogHandler& handler,
-                    ArcModel& a, MilpReport& rep, const sdk::Log& log);
+// integer_columns and adds the time to rep.build_s. Returns false (nothing loaded) when the
+// deadline passed while building.
+bool load_arc_model(const sdk::PlanningInputs& in, const MilpOptions& opt, CbcLogHandler& handler,
+                    ArcModel& a, MilpReport& rep, const sdk::Log& log,
+                    const Deadline& deadline = Deadline::never());
 
 // The flights and sessions of the column values x (rounded to the nearest integer; columns
 // with a value <= 0 left out).

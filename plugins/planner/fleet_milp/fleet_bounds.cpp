@@ -25,6 +25,7 @@ static_assert(std::is_same_v<ColumnStart, CoinBigIndex>);
 }  // namespace
 
 double energy_free_lp(const sdk::PlanningInputs& in, const Deadline& deadline, MilpReport* rep) {
+  if (deadline.passed()) return -1.0;  // not built
   const int S = in.steps, V = in.vertiports;
   ColumnModel m;
   for (int r = 0; r < V * S; ++r) m.add_row(0.0, 0.0);
@@ -43,8 +44,9 @@ double energy_free_lp(const sdk::PlanningInputs& in, const Deadline& deadline, M
         const int tau = in.flight_steps[ix];
         e[0] = {i * S + t, -1.0};
         e[1] = {j * S + wrap(static_cast<long long>(t) + tau, S), 1.0};
-        m.add_col(static_cast<double>((t + tau) / S), std::max(0, in.flight_demand[ix]), kInf,
-                  false, {ColKind::flight, i, j, 0, t}, e.data(), 2);
+        m.add_col(static_cast<double>((static_cast<long long>(t) + tau) / S),
+                  std::max(0, in.flight_demand[ix]), kInf, false, {ColKind::flight, i, j, 0, t},
+                  e.data(), 2);
       }
     }
   CoinPackedMatrix matrix(true, m.rows(), m.columns(), static_cast<CoinBigIndex>(m.index.size()),

@@ -54,6 +54,18 @@ enum class Formulation : std::uint8_t {
 
 const char* to_string(Formulation f);
 
+// The largest model the planner builds (docs/optimizer.md, "Model size limits"): a model whose
+// estimate (estimate_model_size(), counted from the inputs before anything is built) exceeds
+// one of these is refused with status error and a message that names the limit. The shipped
+// scenarios stay far inside (the largest, monterey.yaml on 32 levels, has 20 484 rows,
+// 97 633 columns and 0.75 M nonzeros).
+inline constexpr int kMaxSocLevels = 256;
+inline constexpr std::int64_t kMaxModelRows = 4'000'000;
+inline constexpr std::int64_t kMaxModelColumns = 4'000'000;
+inline constexpr std::int64_t kMaxModelNonzeros = 40'000'000;
+// The longest planning step check_inputs() accepts, in seconds (a week).
+inline constexpr double kMaxStepSeconds = 604800.0;
+
 struct MilpOptions {
   double time_limit_s = 60.0;   // wall clock, model building included
   double relative_gap = 0.0;    // stop when (best - bound) / |best| <= this; 0 = prove optimality
@@ -72,6 +84,11 @@ struct MilpOptions {
   // The clock time_limit_s is measured on: seconds on a monotonic clock (any origin). Empty:
   // the steady wall clock. Tests set it to make the deadline pass at a chosen moment.
   std::function<double()> clock;
+  // Model size limits (defaults: the constants above); tests lower them.
+  int max_soc_levels = kMaxSocLevels;
+  std::int64_t max_rows = kMaxModelRows;
+  std::int64_t max_columns = kMaxModelColumns;
+  std::int64_t max_nonzeros = kMaxModelNonzeros;
 
   // Comparison switches that reproduce the paper's statement without its fixes. Plans solved
   // with either switch off are NOT valid (verify_plan reports why); tests use them to show what
@@ -114,6 +131,21 @@ sdk::Plan solve_fleet_milp(const sdk::PlanningInputs& inputs, const MilpOptions&
                            const sdk::Log& log = {});
 MilpReport solve_fleet_milp_report(const sdk::PlanningInputs& inputs, const MilpOptions& options,
                                    const sdk::Log& log = {});
+
+// Rows, columns and nonzeros of the model solve_fleet_milp() would build in
+// `options.formulation` (the fleet column and row included; nonzeros counted before entries on
+// the same row merge, so never below the built model's), counted from the inputs in
+// O(V^2 S + V L^2 + L^3) without building anything. The inputs must pass check_inputs().
+struct ModelSize {
+  std::int64_t rows = 0;
+  std::int64_t columns = 0;
+  std::int64_t nonzeros = 0;
+};
+ModelSize estimate_model_size(const sdk::PlanningInputs& inputs, const MilpOptions& options);
+// Why the model is too large for `options`' limits ("" when it is within them): soc_levels
+// above max_soc_levels, or the estimate above max_rows / max_columns / max_nonzeros. The message
+// states the estimate, the limit and what to change.
+std::string model_size_problem(const sdk::PlanningInputs& inputs, const MilpOptions& options);
 
 // Problems with the inputs themselves (sizes, negative values, τ < 1, ...); empty when usable.
 std::vector<std::string> check_inputs(const sdk::PlanningInputs& inputs);

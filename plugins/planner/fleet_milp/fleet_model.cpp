@@ -2,11 +2,17 @@
 
 #include <algorithm>
 #include <limits>
+#include <string>
+
+#include "text.hpp"
 
 namespace vertisim::plugins::planner {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Thrown by ModelBuilder when the deadline has passed; caught in build_model().
+struct BuildOutOfTime {};
 
 }  // namespace
 
@@ -93,9 +99,11 @@ namespace {
 // in the same order as the steps below, which fixes their indices.
 class ModelBuilder {
  public:
-  ModelBuilder(const sdk::PlanningInputs& in, const MilpOptions& opt, BuiltModel& out)
+  ModelBuilder(const sdk::PlanningInputs& in, const MilpOptions& opt, BuiltModel& out,
+               const Deadline& deadline)
       : in_(in),
         opt_(opt),
+        deadline_(deadline),
         out_(out),
         m_(out.m),
         S_(in.steps),
@@ -107,7 +115,10 @@ class ModelBuilder {
         keep_(undominated_charges(table_)) {}
 
   void balance_rows() {
-    for (int r = 0; r < V_ * L_ * S_; ++r) m_.add_row(0.0, 0.0);
+    for (int r = 0; r < V_ * L_ * S_; ++r) {
+      m_.add_row(0.0, 0.0);
+      tick();
+    }
   }
 
   void demand_rows() {
@@ -194,6 +205,7 @@ class ModelBuilder {
             continue;
           }
           for (int t = 0; t < S_; ++t) add_session(i, x, y, t, d);
+          tick(d);
         }
     }
   }
@@ -218,6 +230,14 @@ class ModelBuilder {
   }
 
  private:
+  // Counts work done and reads the clock every 4096 units of it.
+  void tick(long long units = 1) {
+    work_ += units;
+    if (work_ < next_check_) return;
+    next_check_ = work_ + 4096;
+    if (deadline_.passed()) throw BuildOutOfTime{};
+  }
+
   // The balance row of node (i, k, t).
   int B(int i, int k, int t) const { return (i * L_ + k) * S_ + t; }
 
@@ -227,7 +247,9 @@ class ModelBuilder {
   }
 
   // Fleet coefficient of an arc (the number of times it spans the cut counted as the fleet).
-  double crossing(int t, int length) const { return static_cast<double>((t + length) / S_); }
+  double crossing(int t, int length) const {
+    return static_cast<double>((static_cast<long long>(t) + length) / S_);
+  }
 
   // Adds a column with the entries e_ and places its fleet coefficient: in the objective
   // (plain) or in the fleet row.
@@ -239,6 +261,7 @@ class ModelBuilder {
         cost += fleet_coef;
     }
     m_.add_col(cost, 0.0, kInf, integer, ci, e_.data(), static_cast<int>(e_.size()));
+    tick(static_cast<long long>(e_.size()));
   }
 
   // The session x -> y of d steps at vertiport i starting in step t.
@@ -259,6 +282,9 @@ class ModelBuilder {
 
   const sdk::PlanningInputs& in_;
   const MilpOptions& opt_;
+  const Deadline& deadline_;
+  long long work_ = 0;        // rows added plus column entries written
+  long long next_check_ = 0;  // work_ at the next reading of the clock
   BuiltModel& out_;
   ColumnModel& m_;
   const int S_, V_, K_, L_;
@@ -274,18 +300,112 @@ class ModelBuilder {
 
 }  // namespace
 
-BuiltModel build_model(const sdk::PlanningInputs& in, const MilpOptions& opt) {
+BuiltModel build_model(const sdk::PlanningInputs& in, const MilpOptions& opt,
+                       const Deadline& deadline) {
   BuiltModel out;
-  ModelBuilder b(in, opt, out);
-  b.balance_rows();
-  b.demand_rows();
-  b.charger_rows();
-  b.parking_rows();
-  b.fleet_row_and_column();
-  b.flight_columns();
-  b.charge_columns();
-  b.idle_columns();
+  if (deadline.passed()) {
+    out.out_of_time = true;
+    return out;
+  }
+  try {
+    ModelBuilder b(in, opt, out, deadline);
+    b.balance_rows();
+    b.demand_rows();
+    b.charger_rows();
+    b.parking_rows();
+    b.fleet_row_and_column();
+    b.flight_columns();
+    b.charge_columns();
+    b.idle_columns();
+  } catch (const BuildOutOfTime&) {
+    out.out_of_time = true;
+  }
   return out;
+}
+
+// Counts what ModelBuilder adds, step by step in the same order, without adding it.
+ModelSize estimate_model_size(const sdk::PlanningInputs& in, const MilpOptions& opt) {
+  ModelSize z;
+  const std::int64_t S = in.steps, V = in.vertiports, K = in.soc_levels, L = K + 1;
+  const bool strong = opt.formulation == Formulation::strengthened;
+  std::vector<char> pad(static_cast<std::size_t>(V)), cap(static_cast<std::size_t>(V));
+  z.rows = V * L * S;  // flow balance
+  for (int i = 0; i < V; ++i) {
+    pad[static_cast<std::size_t>(i)] = parking_limited(in, i) ? 1 : 0;
+    cap[static_cast<std::size_t>(i)] =
+        charger_limited(in, i) && !(strong && !charging_allowed(in, i)) ? 1 : 0;
+    z.rows += S * (pad[static_cast<std::size_t>(i)] + cap[static_cast<std::size_t>(i)]);
+  }
+  if (strong) {
+    z.rows += 1;  // the fleet row and column
+    z.columns += 1;
+    z.nonzeros += 1;
+  }
+  // The fleet row holds an entry of every arc that crosses the cut before step 0.
+  const bool boundary = opt.count_boundary_aircraft;
+  for (int i = 0; i < V; ++i)
+    for (int j = 0; j < V; ++j) {
+      if (i == j) continue;
+      const std::int64_t per =
+          2 + pad[static_cast<std::size_t>(i)] + pad[static_cast<std::size_t>(j)];
+      for (int t = 0; t < S; ++t) {
+        const std::size_t ix = in.index(i, j, t);
+        const std::int64_t demand = in.flight_demand[ix] > 0 ? 1 : 0;
+        z.rows += demand;
+        const std::int64_t kappa = in.flight_levels[ix];
+        const std::int64_t kmin = opt.forbid_below_reserve ? std::max<std::int64_t>(1, kappa) : 1;
+        const std::int64_t n = std::max<std::int64_t>(0, K - kmin + 1);
+        const std::int64_t fleet =
+            strong && boundary && static_cast<std::int64_t>(t) + in.flight_steps[ix] >= S ? 1 : 0;
+        z.columns += n;
+        z.nonzeros += n * (per + demand + fleet);
+      }
+    }
+  const ChargeTable table = make_charge_table(in);
+  const std::vector<char> keep = strong ? undominated_charges(table) : std::vector<char>{};
+  for (int i = 0; i < V; ++i) {
+    if (strong && !charging_allowed(in, i)) continue;
+    const std::int64_t per_step =
+        pad[static_cast<std::size_t>(i)] + cap[static_cast<std::size_t>(i)];
+    for (int x = 0; x < L; ++x)
+      for (int y = x + 1; y < L; ++y) {
+        const std::int64_t d = table.at(x, y);
+        const std::size_t xy =
+            static_cast<std::size_t>(x) * static_cast<std::size_t>(L) + static_cast<std::size_t>(y);
+        if (d < 0 || (strong && !keep[xy])) continue;
+        z.columns += S;
+        z.nonzeros += S * (2 + d * per_step);
+        if (strong) z.nonzeros += boundary ? std::min(d, S) : 1;  // sessions across the cut
+      }
+  }
+  z.columns += V * L * S;  // idle
+  for (int i = 0; i < V; ++i)
+    z.nonzeros += L * S * (2 + pad[static_cast<std::size_t>(i)]) + (strong ? L : 0);
+  return z;
+}
+
+std::string model_size_problem(const sdk::PlanningInputs& in, const MilpOptions& opt) {
+  const std::string grid = std::to_string(in.vertiports) + " vertiports x " +
+                           std::to_string(in.steps) + " steps of " + fmt("%g s", in.step_s) +
+                           " x " + std::to_string(in.soc_levels + 1) + " levels";
+  const std::string advice =
+      "; use a longer planning.step, fewer planning.soc_levels or a shorter horizon "
+      "(docs/optimizer.md, \"Model size limits\")";
+  if (in.soc_levels > opt.max_soc_levels)
+    return "soc_levels " + std::to_string(in.soc_levels) + " exceeds the planner's limit of " +
+           std::to_string(opt.max_soc_levels) +
+           " SoC levels; use fewer planning.soc_levels (docs/optimizer.md, \"Model size "
+           "limits\")";
+  const ModelSize z = estimate_model_size(in, opt);
+  auto over = [&](const char* what, std::int64_t n, std::int64_t limit) {
+    return "the model would have about " + std::to_string(n) + " " + what + " (" + grid +
+           "), beyond the planner's limit of " + std::to_string(limit) + " " + what +
+           "; refused before building it" + advice;
+  };
+  if (z.rows > opt.max_rows) return over("rows", z.rows, opt.max_rows);
+  if (z.columns > opt.max_columns) return over("columns", z.columns, opt.max_columns);
+  if (z.nonzeros > opt.max_nonzeros) return over("nonzeros", z.nonzeros, opt.max_nonzeros);
+  return "";
 }
 
 }  // namespace vertisim::plugins::planner

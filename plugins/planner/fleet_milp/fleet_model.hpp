@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "deadline.hpp"
 #include "fleet_milp.hpp"
 #include "vertisim/sdk/fleet_planner.hpp"
 
@@ -104,9 +105,13 @@ struct BuiltModel {
   std::vector<int> pad_rows;  // every parking row
   std::int64_t charge_columns_removed = 0;  // dominated sessions not generated (S per pair)
   long long demanded_flights = 0;           // Σ f_ij^t
+  bool out_of_time = false;  // the deadline passed while building: the model is incomplete
 };
 
-// Builds the model. The inputs must have passed check_inputs().
-BuiltModel build_model(const sdk::PlanningInputs& in, const MilpOptions& opt);
+// Builds the model. The inputs must have passed check_inputs() (and should pass
+// model_size_problem()). The deadline is read every few thousand columns and rows; once it has
+// passed, building stops with out_of_time set.
+BuiltModel build_model(const sdk::PlanningInputs& in, const MilpOptions& opt,
+                       const Deadline& deadline = Deadline::never());
 
 }  // namespace vertisim::plugins::planner

@@ -93,6 +93,17 @@ bool FleetSolve::validate() {
     log_.error("planner: " + plan.message);
     return stop();
   }
+  if (log_.enabled(sdk::LogLevel::debug) && in_.soc_levels <= opt_.max_soc_levels) {
+    const ModelSize z = estimate_model_size(in_, opt_);
+    log_.debug("planner: model estimate " + std::to_string(z.rows) + " rows, " +
+               std::to_string(z.columns) + " columns, " + std::to_string(z.nonzeros) + " nonzeros");
+  }
+  if (std::string too_big = model_size_problem(in_, opt_); !too_big.empty()) {
+    plan.status = sdk::PlanStatus::error;
+    plan.message = "model too large: " + too_big;
+    log_.error("planner: " + plan.message);
+    return stop();
+  }
   if (!(opt_.flight_weight >= 0.0) || !std::isfinite(opt_.flight_weight) ||
       !(opt_.time_limit_s > 0.0)) {
     plan.status = sdk::PlanStatus::error;
@@ -150,16 +161,22 @@ bool FleetSolve::build() {
     const double ef = energy_free_lp(in_, deadline_, &rep_);
     rep_.energy_free_bound = ef < 0.0 ? 0 : static_cast<int>(std::ceil(ef - 1e-6));
   }
+  if (out_of_time("building the model")) return false;
   arc_ = std::make_unique<ArcModel>();
-  load_arc_model(in_, opt_, handler_, *arc_, rep_, log_);
+  if (!load_arc_model(in_, opt_, handler_, *arc_, rep_, log_, deadline_)) {
+    arc_.reset();
+    bound_ = std::max(bound_, static_cast<double>(rep_.energy_free_bound));
+    return fail(sdk::PlanStatus::time_limit_no_solution, time_message("while building the model"));
+  }
   OsiClpSolverInterface& solver = arc_->solver;
   arc_stops_ = watch_deadline(solver, deadline_);
   const ColumnModel& m = arc_->bm.m;
   if (!opt_.model_file.empty()) {
     if (!write_model(solver, m.integers, opt_.model_file)) {
       rep_.plan.status = sdk::PlanStatus::error;
-      rep_.plan.message = "could not write the model to '" + opt_.model_file +
-                          "' (does its folder exist and is it writable?)";
+      rep_.plan.message =
+          "could not write the model to '" + opt_.model_file +
+          "' (its folder must exist and be writable, and it must not be a folder itself)";
       log_.error("planner: " + rep_.plan.message);
       return stop();
     }

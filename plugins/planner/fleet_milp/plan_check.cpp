@@ -139,8 +139,9 @@ std::vector<std::string> check_inputs(const sdk::PlanningInputs& in) {
   if (in.vertiports < 1)
     p.push_back("vertiports must be >= 1, got " + std::to_string(in.vertiports));
   if (in.steps < 1) p.push_back("steps must be >= 1, got " + std::to_string(in.steps));
-  if (!(in.step_s > 0.0) || !std::isfinite(in.step_s))
-    p.push_back("step_s must be a positive number of seconds, got " + fmt("%g", in.step_s));
+  if (!(in.step_s > 0.0) || !(in.step_s <= kMaxStepSeconds))
+    p.push_back("step_s must lie in (0, " + fmt("%g", kMaxStepSeconds) + "] s (a week), got " +
+                fmt("%g", in.step_s) + " s");
   if (in.soc_levels < 1)
     p.push_back("soc_levels must be >= 1, got " + std::to_string(in.soc_levels));
   if (!p.empty()) return p;

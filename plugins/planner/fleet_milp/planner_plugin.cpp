@@ -1,14 +1,15 @@
 #include "planner_plugin.hpp"
 
-#include <limits>
+#include <filesystem>
 #include <string>
+#include <system_error>
 
 namespace vertisim::plugins::planner {
 
 sdk::ParamSpecList FleetMilpPlanner::parameters() {
   using K = sdk::ParamKind;
   static constexpr sdk::ParamSpec specs[] = {
-      {"time_limit", K::quantity, "s", "60 s", "> 0", "wall clock, model building included"},
+      {"time_limit", K::quantity, "s", "60 s", "(0, 1e6] s", "wall clock, model building included"},
       {"relative_gap", K::fraction, "", "0", "[0, 1]",
        "stop when (best − bound) / best ≤ this; 0 proves optimality"},
       {"threads", K::integer, "", "1", "[1, 64]",
@@ -30,9 +31,8 @@ sdk::ParamSpecList FleetMilpPlanner::parameters() {
 
 void FleetMilpPlanner::configure(const sdk::PluginContext& context) {
   const sdk::Params& params = context.params;
-  constexpr double inf = std::numeric_limits<double>::infinity();
   MilpOptions o;
-  o.time_limit_s = params.quantity("time_limit", "60 s", {0.0, inf});
+  o.time_limit_s = params.quantity("time_limit", "60 s", {0.0, 1e6});
   if (!(o.time_limit_s > 0.0)) params.fail("time_limit", "must be greater than zero");
   o.relative_gap = params.fraction("relative_gap", 0.0, {0.0, 1.0});
   o.threads = static_cast<int>(params.integer("threads", 1, {1.0, 64.0}));
@@ -44,6 +44,10 @@ void FleetMilpPlanner::configure(const sdk::PluginContext& context) {
                       : Formulation::strengthened;
   o.log_level = static_cast<int>(params.integer("log_level", 1, {0.0, 4.0}));
   o.model_file = params.string("model_file", "");
+  if (std::error_code ec; !o.model_file.empty() && std::filesystem::is_directory(o.model_file, ec))
+    params.fail("model_file", "'" + o.model_file + "' is a folder, not a file",
+                "name a file in it, e.g. '" +
+                    (std::filesystem::path(o.model_file) / "model.mps").string() + "'");
   o.coarse_first = params.boolean("coarse_first", true);
   options_ = o;
   log_ = context.log;

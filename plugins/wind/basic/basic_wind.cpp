@@ -13,7 +13,7 @@ sdk::ParamSpecList ConstantWind::parameters() {
   using K = sdk::ParamKind;
   static constexpr sdk::ParamSpec specs[] = {
       {"speed", K::quantity, "m/s", "", "[0, 300 m/s]", "wind speed (required unless `levels`)"},
-      {"from", K::quantity, "deg", "", "",
+      {"from", K::quantity, "deg", "", "[-360, 360] deg",
        "where the wind blows from, clockwise from true north (required unless `levels`)"},
       {"power_law", K::map, "exponent, reference_altitude, ground_elevation", "", "",
        "optional altitude profile of the speed"},
@@ -26,6 +26,9 @@ sdk::ParamSpecList ConstantWind::parameters() {
 void ConstantWind::configure(const sdk::PluginContext& context) {
   const sdk::Params& p = context.params;
   const sdk::Range speed_range{0.0, 300.0};
+  constexpr double kTurn = 2.0 * 3.14159265358979323846;  // 360 deg in rad
+  const sdk::Range from_range{-kTurn, kTurn};
+  const sdk::Range altitude_range{-500.0, 50000.0};
   if (p.has("levels")) {
     for (const char* key : {"speed", "from", "power_law"}) {
       if (p.has(key))
@@ -37,9 +40,9 @@ void ConstantWind::configure(const sdk::PluginContext& context) {
     levels_.clear();
     for (const sdk::Params& row : rows) {
       Level l;
-      l.altitude_m = row.require_quantity("altitude", sdk::Dimension::length, "m");
+      l.altitude_m = row.require_quantity("altitude", sdk::Dimension::length, "m", altitude_range);
       const double speed = row.require_quantity("speed", sdk::Dimension::speed, "m/s", speed_range);
-      const double from = row.require_quantity("from", sdk::Dimension::angle, "deg");
+      const double from = row.require_quantity("from", sdk::Dimension::angle, "deg", from_range);
       l.wind = sdk::wind_from(speed, from);
       if (!levels_.empty() && !(l.altitude_m > levels_.back().altitude_m))
         row.fail("altitude", "levels must be listed by strictly increasing altitude");
@@ -48,7 +51,7 @@ void ConstantWind::configure(const sdk::PluginContext& context) {
     return;
   }
   const double speed = p.require_quantity("speed", sdk::Dimension::speed, "m/s", speed_range);
-  const double from = p.require_quantity("from", sdk::Dimension::angle, "deg");
+  const double from = p.require_quantity("from", sdk::Dimension::angle, "deg", from_range);
   base_ = sdk::wind_from(speed, from);
   levels_.clear();
   power_law_ = false;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -58,11 +59,16 @@ WindField WindField::scattered(std::vector<GeoPoint> points, std::vector<double>
   f.points_ = std::move(points);
   f.n_h_ = f.points_.size();
   for (const GeoPoint& p : f.points_) {
+    if (!std::isfinite(p.lat_deg) || !std::isfinite(p.lon_deg) || std::abs(p.lat_deg) > 90.0)
+      throw std::invalid_argument(
+          "wind field: a scattered point is not a finite latitude and "
+          "longitude");
     const double phi = p.lat_deg * kDeg, lambda = p.lon_deg * kDeg;
     f.unit_x_.push_back(std::cos(phi) * std::cos(lambda));
     f.unit_y_.push_back(std::cos(phi) * std::sin(lambda));
     f.unit_z_.push_back(std::sin(phi));
   }
+  f.build_index();
   f.altitudes_ = std::move(altitudes);
   f.times_ = std::move(times);
   f.init_times();
@@ -71,6 +77,103 @@ WindField WindField::scattered(std::vector<GeoPoint> points, std::vector<double>
   f.u_.assign(n, 0.0f);
   f.v_.assign(n, 0.0f);
   return f;
+}
+
+void WindField::build_index() {
+  const std::size_t n = n_h_;
+  if (n > std::numeric_limits<std::uint32_t>::max() - 1)
+    throw std::invalid_argument("wind field: too many scattered points");
+  const std::vector<double>* axes[3] = {&unit_x_, &unit_y_, &unit_z_};
+  double extent[3];
+  for (int a = 0; a < 3; ++a) {
+    const auto [mn, mx] = std::minmax_element(axes[a]->begin(), axes[a]->end());
+    lo_[a] = *mn;
+    extent[a] = *mx - *mn;
+  }
+  // The points lie on a patch of the sphere: size the cells for about two points each over the
+  // patch's two largest extents, and never more cells than four per point.
+  double e[3] = {extent[0], extent[1], extent[2]};
+  std::sort(e, e + 3);
+  const double area = std::max(e[2] * std::max(e[1], 1e-9 * std::max(e[2], 1e-9)), 1e-18);
+  cell_ = std::max(std::sqrt(2.0 * area / static_cast<double>(n)), 1e-9);
+  const double cap = 4.0 * static_cast<double>(n) + 8.0;
+  // Unit vectors span at most 2 per axis, so this ends after a few dozen rounds.
+  for (int round = 0; round < 200; ++round) {
+    double cells = 1.0;
+    for (int a = 0; a < 3; ++a) cells *= std::floor(extent[a] / cell_) + 1.0;
+    if (cells <= cap) break;
+    cell_ *= 1.25;
+  }
+  for (int a = 0; a < 3; ++a) n_[a] = static_cast<int>(std::floor(extent[a] / cell_)) + 1;
+  const std::size_t cells = static_cast<std::size_t>(n_[0]) * static_cast<std::size_t>(n_[1]) *
+                            static_cast<std::size_t>(n_[2]);
+  std::vector<std::uint32_t> cell_of(n);
+  cell_start_.assign(cells + 1, 0);
+  for (std::size_t h = 0; h < n; ++h) {
+    std::size_t c = 0;
+    for (int a = 0; a < 3; ++a) {
+      const int i = std::clamp(static_cast<int>(((*axes[a])[h] - lo_[a]) / cell_), 0, n_[a] - 1);
+      c = c * static_cast<std::size_t>(n_[a]) + static_cast<std::size_t>(i);
+    }
+    cell_of[h] = static_cast<std::uint32_t>(c);
+    ++cell_start_[c + 1];
+  }
+  for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
+  cell_points_.assign(n, 0);
+  std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::size_t h = 0; h < n; ++h)  // ascending h within each cell
+    cell_points_[fill[cell_of[h]]++] = static_cast<std::uint32_t>(h);
+}
+
+int WindField::nearest(double x, double y, double z, int k, double* best_d,
+                       std::size_t* best_i) const {
+  int have = 0;
+  // Keeps the k best by (distance, index).
+  const auto offer = [&](std::size_t h) {
+    const double dx = unit_x_[h] - x, dy = unit_y_[h] - y, dz = unit_z_[h] - z;
+    const double d = dx * dx + dy * dy + dz * dz;
+    if (have == k && (d > best_d[k - 1] || (d == best_d[k - 1] && h > best_i[k - 1]))) return;
+    int pos = have < k ? have++ : k - 1;
+    while (pos > 0 && (best_d[pos - 1] > d || (best_d[pos - 1] == d && best_i[pos - 1] > h))) {
+      best_d[pos] = best_d[pos - 1];
+      best_i[pos] = best_i[pos - 1];
+      --pos;
+    }
+    best_d[pos] = d;
+    best_i[pos] = h;
+  };
+  const double q[3] = {x, y, z};
+  int c[3];
+  for (int a = 0; a < 3; ++a)
+    c[a] = std::clamp(static_cast<int>(std::floor((q[a] - lo_[a]) / cell_)), 0, n_[a] - 1);
+  const int rings = std::max({n_[0], n_[1], n_[2]});
+  for (int r = 0; r <= rings; ++r) {
+    // The cells at Chebyshev distance exactly r from c.
+    for (int i = std::max(0, c[0] - r); i <= std::min(n_[0] - 1, c[0] + r); ++i)
+      for (int j = std::max(0, c[1] - r); j <= std::min(n_[1] - 1, c[1] + r); ++j) {
+        const bool face = std::abs(i - c[0]) == r || std::abs(j - c[1]) == r;
+        const int l_lo = std::max(0, c[2] - r), l_hi = std::min(n_[2] - 1, c[2] + r);
+        for (int l = l_lo; l <= l_hi; ++l) {
+          if (!face && std::abs(l - c[2]) != r) {
+            if (l < c[2] + r) l = c[2] + r - 1;  // jump to the far side of the ring
+            continue;
+          }
+          const std::size_t cell = (static_cast<std::size_t>(i) * static_cast<std::size_t>(n_[1]) +
+                                    static_cast<std::size_t>(j)) *
+                                       static_cast<std::size_t>(n_[2]) +
+                                   static_cast<std::size_t>(l);
+          for (std::uint32_t p = cell_start_[cell]; p < cell_start_[cell + 1]; ++p)
+            offer(cell_points_[p]);
+        }
+      }
+    // Every point in a cell beyond ring r differs from the query by at least r cells' width
+    // along some axis (the query lies in cell c, or beyond the grid on the clamped side).
+    if (have == k) {
+      const double reach = static_cast<double>(r) * cell_;
+      if (best_d[k - 1] < reach * reach) break;
+    }
+  }
+  return have;
 }
 
 WindField::Uniform WindField::uniformity(const std::vector<double>& a) {
@@ -162,20 +265,7 @@ void WindField::horizontal(GeoPoint p, Stencil& s) const {
       mode_ == Interpolation::nearest ? 1 : std::min<int>(neighbors_, static_cast<int>(n_h_));
   double best_d[16] = {};
   std::size_t best_i[16] = {};
-  int have = 0;
-  for (std::size_t h = 0; h < n_h_; ++h) {
-    const double dx = unit_x_[h] - x, dy = unit_y_[h] - y, dz = unit_z_[h] - z;
-    const double d = dx * dx + dy * dy + dz * dz;
-    if (have == k && d >= best_d[k - 1]) continue;
-    int pos = have < k ? have++ : k - 1;
-    while (pos > 0 && best_d[pos - 1] > d) {
-      best_d[pos] = best_d[pos - 1];
-      best_i[pos] = best_i[pos - 1];
-      --pos;
-    }
-    best_d[pos] = d;
-    best_i[pos] = h;
-  }
+  const int have = nearest(x, y, z, k, best_d, best_i);
   // A query on a data point (within ~1 m) takes its value exactly.
   if (have == 1 || best_d[0] < 2.5e-14) {
     s.index[0] = best_i[0];

@@ -7,8 +7,11 @@
 //   bilinear interpolation in (lat, lon), or the nearest grid point;
 // - scattered: any list of points (e.g. the grid points nearest a route, as the paper picks
 //   them, or a cropped projected grid): inverse-distance weighting (power 2) of the nearest
-//   `neighbors` points by great-circle chord distance, or the nearest point. Cost O(points) per
-//   query: keep scattered sets to a few hundred points (crop to a bounding box).
+//   `neighbors` points by great-circle chord distance, or the nearest point. The points are
+//   indexed in a uniform grid of cells over their unit vectors (about two points per cell): a
+//   query visits the cells around it ring by ring until no unvisited cell can hold a nearer
+//   point, so its cost stays near O(neighbors) for a query inside the data whatever the number
+//   of points. Ties in distance go to the point listed first (as a full scan would).
 // Altitude: linear between levels (nearest level in nearest mode), constant beyond the ends.
 // Time: linear between records (nearest record in nearest mode); outside the data range:
 // clamp to the first/last record, throw, or wrap around periodically.
@@ -16,6 +19,7 @@
 // Values are stored as float (u east, v north, m/s, where the air moves to).
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -97,6 +101,10 @@ class WindField {
   static Uniform uniformity(const std::vector<double>& axis);
   void init_times();
   void horizontal(GeoPoint p, Stencil& s) const;
+  // The k nearest scattered points to the unit vector (x, y, z): squared chord distances and
+  // indices, nearest first (ties: lower index first). Returns how many (min(k, points)).
+  int nearest(double x, double y, double z, int k, double* best_d, std::size_t* best_i) const;
+  void build_index();
   void axis(const std::vector<double>& axis, Uniform u, double x, Axis2& s) const;
   void time_stencil(double t, Axis2& s) const;
 
@@ -105,6 +113,12 @@ class WindField {
   Uniform lat_u_, lon_u_, alt_u_;
   std::vector<GeoPoint> points_;
   std::vector<double> unit_x_, unit_y_, unit_z_;  // scattered points on the unit sphere
+  // The cell index of the scattered points: cells of side cell_ over [lo_, lo_ + n_ * cell_)
+  // per axis; points of cell c are cell_points_[cell_start_[c] .. cell_start_[c + 1]).
+  double lo_[3] = {0, 0, 0};
+  double cell_ = 1.0;
+  int n_[3] = {1, 1, 1};
+  std::vector<std::uint32_t> cell_start_, cell_points_;
   std::size_t n_h_ = 0;
   std::vector<double> altitudes_;
   std::vector<double> times_;

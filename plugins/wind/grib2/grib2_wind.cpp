@@ -5,12 +5,15 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <numbers>
 #include <set>
 #include <stdexcept>
+#include <system_error>
 
+#include "vertisim/sdk/params.hpp"
 #include "vertisim/sdk/utc_time.hpp"
 #include "wind_time.hpp"
 
@@ -92,6 +95,9 @@ windfield::WindField read_grib2_wind(const Grib2Options& opt) {
   std::set<std::pair<double, int>> have;
 
   for (const std::string& path : opt.files) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec) && std::filesystem::exists(path, ec))
+      throw std::runtime_error(path + ": not a regular file (a folder or a device?)");
     std::unique_ptr<FILE, FileCloser> file(std::fopen(path.c_str(), "rb"));
     if (!file) throw std::runtime_error(path + ": cannot open GRIB2 file");
     int n = 0;
@@ -340,7 +346,15 @@ void Grib2Wind::configure(const sdk::PluginContext& context) {
   const std::string origin = p.choice("time_origin", {"scenario", "data"}, "scenario");
   const std::string outside = p.choice("outside_time", {"clamp", "error", "wrap"}, "clamp");
 
-  windfield::WindField f = read_grib2_wind(opt);
+  // Bad data is bad input (exit 2), located on the parameter that named the file(s).
+  windfield::WindField f;
+  try {
+    f = read_grib2_wind(opt);
+  } catch (const sdk::ParamError&) {
+    throw;
+  } catch (const std::exception& e) {
+    p.fail(p.has("file") ? "file" : "files", e.what());
+  }
   f.set_interpolation(interpolation == "nearest" ? windfield::Interpolation::nearest
                                                  : windfield::Interpolation::linear);
   f.set_neighbors(neighbors);

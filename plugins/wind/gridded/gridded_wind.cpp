@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "vertisim/sdk/params.hpp"
 #include "vertisim/sdk/utc_time.hpp"
 #include "wind_csv.hpp"
 #include "wind_time.hpp"
@@ -34,7 +35,14 @@ void GriddedWind::configure(const sdk::PluginContext& context) {
   const std::string origin = p.choice("time_origin", {"scenario", "data"}, "scenario");
   const std::string outside = p.choice("outside_time", {"clamp", "error", "wrap"}, "clamp");
 
-  windfield::WindField f = windfield::read_wind_csv(file);
+  windfield::WindField f;
+  try {
+    f = windfield::read_wind_csv(file);
+  } catch (const sdk::ParamError&) {
+    throw;                             // located in the wind file
+  } catch (const std::exception& e) {  // cannot open it, or a field it cannot hold
+    p.fail("file", e.what());
+  }
   f.set_interpolation(interpolation == "nearest" ? windfield::Interpolation::nearest
                                                  : windfield::Interpolation::linear);
   f.set_neighbors(neighbors);

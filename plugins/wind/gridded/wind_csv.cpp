@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <optional>
@@ -12,6 +13,7 @@
 #include <tuple>
 #include <vector>
 
+#include "vertisim/sdk/params.hpp"
 #include "vertisim/sdk/units.hpp"
 #include "vertisim/sdk/utc_time.hpp"
 #include "vertisim/sdk/wind_model.hpp"
@@ -19,6 +21,10 @@
 
 namespace vertisim::plugins::windfield {
 namespace {
+
+constexpr std::size_t kMaxQuoted = 60;      // characters of a value quoted in a message
+constexpr double kMinTime = -2208988800.0;  // 1900-01-01T00:00Z
+constexpr double kMaxTime = 7258118400.0;   // 2200-01-01T00:00Z
 
 std::string lower(std::string_view s) {
   std::string out(s);
@@ -71,12 +77,49 @@ sdk::Dimension dimension_of(Col c) {
   }
 }
 
+// A value quoted in a message: at most kMaxQuoted characters of it, so that a huge field does
+// not make a huge message.
+std::string clip(std::string_view s) {
+  if (s.size() <= kMaxQuoted) return std::string(s);
+  return std::string(s.substr(0, kMaxQuoted)) + "... (" + std::to_string(s.size()) + " characters)";
+}
+
+// The accepted range of a column's values in SI (radians for angles), and how to say it.
+struct ColumnRange {
+  double min, max;
+  const char* text;
+};
+ColumnRange range_of(int c) {
+  constexpr double deg = 3.14159265358979323846 / 180.0;
+  switch (c) {
+    case kLat: return {-90.0 * deg, 90.0 * deg, "[-90, 90] deg"};
+    case kLon: return {-180.0 * deg, 360.0 * deg, "[-180, 360] deg"};
+    case kAlt: return {-500.0, 50000.0, "[-500, 50000] m"};
+    case kDir: return {-360.0 * deg, 360.0 * deg, "[-360, 360] deg"};
+    case kSpeed: return {0.0, 200.0, "[0, 200] m/s"};
+    default: return {-200.0, 200.0, "[-200, 200] m/s"};  // u, v
+  }
+}
+
 struct Reader {
   std::string name;
   std::size_t line = 0;
+  const std::string* text = nullptr;  // the line being read, for the column of a field
 
-  [[noreturn]] void fail(const std::string& what) const {
-    throw std::runtime_error(name + ":" + std::to_string(line) + ": " + what);
+  // 1-based column of `field` in the current line (1 when it is not a view into it).
+  int column_of(std::string_view field) const {
+    if (text == nullptr || field.data() < text->data() ||
+        field.data() > text->data() + text->size())
+      return 1;
+    return static_cast<int>(field.data() - text->data()) + 1;
+  }
+
+  // "<file>:<line>:<column>: <what>", as the demand CSV reader writes its errors.
+  [[noreturn]] void fail(const std::string& what, int column = 1) const {
+    throw sdk::ParamError(sdk::SourceMark{name, static_cast<int>(line), column}, "", what);
+  }
+  [[noreturn]] void fail_at(std::string_view field, Col c, const std::string& what) const {
+    fail("column '" + std::string(kColNames[c]) + "': " + what, column_of(field));
   }
 
   double unit_factor(Col c, std::string_view unit) const {
@@ -85,36 +128,75 @@ struct Reader {
     if (!u || u->dimension != dim) {
       std::string known;
       for (auto s : sdk::units_of(dim)) known += (known.empty() ? "" : ", ") + std::string(s);
-      fail("unknown unit '" + std::string(unit) + "' for column '" + kColNames[c] +
-           "' (known: " + known + ")");
+      fail("unknown unit '" + clip(unit) + "' for column '" + kColNames[c] + "' (known: " + known +
+           ")");
     }
     if ((c == kLat || c == kLon) && u->symbol != "deg")
       fail("column '" + std::string(kColNames[c]) + "' must be in degrees");
     return u->to_si;
   }
 
-  double number(std::string_view field, Col c) const {
-    if (field.empty()) fail("missing value in column '" + std::string(kColNames[c]) + "'");
+  // The value of `field` times `factor` (to SI), range-checked.
+  double number(std::string_view field, Col c, double factor = 1.0) const {
+    if (field.empty())
+      fail("missing value in column '" + std::string(kColNames[c]) + "'", column_of(field));
     double v = 0.0;
     const char* first = field.data();
     const char* last = field.data() + field.size();
     if (*first == '+') ++first;
     const auto [end, ec] = std::from_chars(first, last, v);
     if (ec != std::errc() || end != last)
-      fail("column '" + std::string(kColNames[c]) + "': '" + std::string(field) +
-           "' is not a number");
-    if (!std::isfinite(v))
-      fail("column '" + std::string(kColNames[c]) + "': '" + std::string(field) +
-           "' is not a finite number");
-    return v;
+      fail_at(field, c, "'" + clip(field) + "' is not a number");
+    if (!std::isfinite(v)) fail_at(field, c, "'" + clip(field) + "' is not a finite number");
+    const double si = v * factor;
+    const ColumnRange range = range_of(c);
+    if (!(si >= range.min && si <= range.max))
+      fail_at(field, c, "value " + clip(field) + " is out of range; expected " + range.text);
+    return si;
   }
 };
 
 using Key = std::tuple<double, double, double>;  // lat, lon, altitude (SI)
 
+// Reads one line (without its '\n') into `out`; false at the end of the input. Counts the bytes
+// read into `total`; a line longer than kMaxLineBytes or an input beyond kMaxFileBytes stops
+// the reader with an error.
+bool read_line(std::istream& in, std::string& out, std::size_t& total, Reader& r) {
+  out.clear();
+  std::streambuf* sb = in.rdbuf();
+  if (sb == nullptr) return false;
+  while (true) {
+    const int c = sb->sbumpc();
+    if (c == std::char_traits<char>::eof()) {
+      in.setstate(std::ios::eofbit);
+      return !out.empty();
+    }
+    if (++total > kMaxFileBytes) {
+      ++r.line;
+      r.fail("the wind file is larger than " + std::to_string(kMaxFileBytes >> 20) +
+             " MiB, the reader's limit; crop it in time or space");
+    }
+    if (c == '\n') return true;
+    if (out.size() >= kMaxLineBytes) {
+      ++r.line;
+      r.fail("line longer than " + std::to_string(kMaxLineBytes) +
+             " characters, the reader's limit (is this a wind CSV file?)");
+    }
+    out.push_back(static_cast<char>(c));
+  }
+}
+
 }  // namespace
 
 WindField read_wind_csv(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw sdk::ParamError(sdk::SourceMark{path, 0, 0}, "", "is a folder, not a wind CSV file");
+  if (const auto size = std::filesystem::file_size(path, ec); !ec && size > kMaxFileBytes)
+    throw sdk::ParamError(
+        sdk::SourceMark{path, 0, 0}, "",
+        "the wind file has " + std::to_string(size >> 20) + " MiB, beyond the reader's limit of " +
+            std::to_string(kMaxFileBytes >> 20) + " MiB; crop it in time or space");
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open wind file");
   return read_wind_csv(in, path);
@@ -123,6 +205,8 @@ WindField read_wind_csv(const std::string& path) {
 WindField read_wind_csv(std::istream& in, const std::string& name) {
   Reader r{name, 0};
   std::string text;
+  r.text = &text;
+  std::size_t total_bytes = 0;
   std::vector<std::string_view> fields;
   int index[kColCount];
   std::fill(std::begin(index), std::end(index), -1);
@@ -232,7 +316,7 @@ WindField read_wind_csv(std::istream& in, const std::string& name) {
     std::fill(seen.begin(), seen.end(), 0);
   };
 
-  while (std::getline(in, text)) {
+  while (read_line(in, text, total_bytes, r)) {
     ++r.line;
     const std::string_view line = trim(text);
     if (line.empty()) continue;
@@ -250,9 +334,9 @@ WindField read_wind_csv(std::istream& in, const std::string& name) {
           if (item.empty()) continue;
           const std::size_t eq = item.find('=');
           if (eq == std::string_view::npos)
-            r.fail("units comment: expected name=unit, found '" + std::string(item) + "'");
+            r.fail("units comment: expected name=unit, found '" + clip(item) + "'");
           const auto c = column_of(lower(trim(item.substr(0, eq))));
-          if (!c) r.fail("units comment: unknown column '" + std::string(item.substr(0, eq)) + "'");
+          if (!c) r.fail("units comment: unknown column '" + clip(item.substr(0, eq)) + "'");
           if (*c == kTime) r.fail("units comment: the time column has no unit");
           comment_unit[*c] = std::string(trim(item.substr(eq + 1)));
           r.unit_factor(*c, comment_unit[*c]);  // validates now, with this line's number
@@ -270,7 +354,8 @@ WindField read_wind_csv(std::istream& in, const std::string& name) {
         const std::size_t open = label.find('[');
         if (open != std::string::npos) {
           const std::size_t close = label.find(']', open);
-          if (close == std::string::npos) r.fail("unclosed '[' in column name '" + label + "'");
+          if (close == std::string::npos)
+            r.fail("unclosed '[' in column name '" + clip(label) + "'");
           unit = std::string(trim(std::string_view(label).substr(open + 1, close - open - 1)));
           label = std::string(trim(std::string_view(label).substr(0, open)));
         }
@@ -311,24 +396,31 @@ WindField read_wind_csv(std::istream& in, const std::string& name) {
     if (fields.size() != columns)
       r.fail("expected " + std::to_string(columns) + " fields, found " +
              std::to_string(fields.size()));
-    const auto t = parse_time(fields[index[kTime]]);
+    const std::string_view time_text = fields[index[kTime]];
+    const auto t = parse_time(time_text);
     if (!t)
-      r.fail("column 'time': '" + std::string(fields[index[kTime]]) +
-             "' is not an ISO-8601 time or unix seconds");
-    const double lat = r.number(fields[index[kLat]], kLat);
-    const double lon = r.number(fields[index[kLon]], kLon);
-    if (std::abs(lat) > 90.0)
-      r.fail("latitude " + std::string(fields[index[kLat]]) + " outside [-90, 90]");
-    const double alt = index[kAlt] >= 0 ? r.number(fields[index[kAlt]], kAlt) * factor[kAlt] : 0.0;
+      r.fail_at(time_text, kTime,
+                "'" + clip(time_text) + "' is not an ISO-8601 time or unix seconds");
+    if (!(*t >= kMinTime && *t <= kMaxTime))
+      r.fail_at(time_text, kTime,
+                "'" + clip(time_text) +
+                    "' is out of range; expected a time from 1900-01-01 to 2200-01-01 (unix "
+                    "seconds -2208988800 to 7258118400)");
+    // Latitudes and longitudes stay in degrees (their factor, to radians, is for the check).
+    const double lat = r.number(fields[index[kLat]], kLat, factor[kLat]) / factor[kLat];
+    const double lon = r.number(fields[index[kLon]], kLon, factor[kLon]) / factor[kLon];
+    const double alt = index[kAlt] >= 0 ? r.number(fields[index[kAlt]], kAlt, factor[kAlt]) : 0.0;
     sdk::WindVector w;
     if (polar) {
-      const double speed = r.number(fields[index[kSpeed]], kSpeed) * factor[kSpeed];
-      const double dir = r.number(fields[index[kDir]], kDir) * factor[kDir];
-      if (speed < 0.0) r.fail("column 'speed': negative speed");
+      const std::string_view speed_text = fields[index[kSpeed]];
+      if (!speed_text.empty() && speed_text.front() == '-')
+        r.fail_at(speed_text, kSpeed, "negative speed " + clip(speed_text));
+      const double speed = r.number(speed_text, kSpeed, factor[kSpeed]);
+      const double dir = r.number(fields[index[kDir]], kDir, factor[kDir]);
       w = sdk::wind_from(speed, dir);
     } else {
-      w = sdk::WindVector{r.number(fields[index[kU]], kU) * factor[kU],
-                          r.number(fields[index[kV]], kV) * factor[kV]};
+      w = sdk::WindVector{r.number(fields[index[kU]], kU, factor[kU]),
+                          r.number(fields[index[kV]], kV, factor[kV])};
     }
     const Key key{lat, lon, alt};
 

@@ -22,15 +22,25 @@
 // (lat, lon, altitude) points, each once, in any order; every location has the same altitude
 // levels. If the locations form a full lat × lon grid the field is rectilinear (bilinear
 // interpolation), otherwise scattered (inverse-distance weighting).
-// Any violation (missing column, unknown unit, NaN or unparsable value, time going backwards, a
-// point missing or repeated at some time, ...) throws std::runtime_error("<file>:<line>: ...").
+// Ranges (values outside are errors): lat [-90, 90] deg, lon [-180, 360] deg, altitude
+// [-500, 50000] m, direction [-360, 360] deg, speed [0, 200] m/s, u and v [-200, 200] m/s,
+// time 1900-01-01 .. 2200-01-01. Limits: kMaxFileBytes per file, kMaxLineBytes per line.
+// Any violation (missing column, unknown unit, NaN, unparsable or out-of-range value, time going
+// backwards, a point missing or repeated at some time, a line or file beyond its limit, ...)
+// throws sdk::ParamError located at "<file>:<line>:<column>" (values quoted in it are clipped to
+// 60 characters). A file that cannot be opened throws
+// std::runtime_error.
 
+#include <cstddef>
 #include <iosfwd>
 #include <string>
 
 #include "wind_field.hpp"
 
 namespace vertisim::plugins::windfield {
+
+inline constexpr std::size_t kMaxFileBytes = std::size_t{1} << 30;  // 1 GiB
+inline constexpr std::size_t kMaxLineBytes = 4096;                  // characters per line
 
 WindField read_wind_csv(const std::string& path);
 // Same, from a stream; `name` is used in error messages.

@@ -40,6 +40,10 @@ class GuardedDispatch final : public sdk::DispatchPolicy {
   std::string name_, instance_;
 };
 
+// Every value a plugin returns is checked at this boundary (finite, in its range); a value out
+// of range is a PluginError naming the plugin, its instance, the call and the value.
+inline constexpr double kMaxWindSpeed = 150.0;  // m/s; stronger than any wind on record
+
 // Also refuses a negative or non-finite charging time, naming the plugin.
 class GuardedCharger final : public sdk::ChargerModel {
  public:
@@ -49,15 +53,11 @@ class GuardedCharger final : public sdk::ChargerModel {
   explicit GuardedCharger(const PluginInstance<I>& p)
       : GuardedCharger(*p, p.name(), p.instance()) {}
 
-  double battery_power_w(double soc, double capacity_j) const override {
-    return guarded_call(name_, instance_, "battery_power_w",
-                        [&] { return charger_.battery_power_w(soc, capacity_j); });
-  }
+  // Also refuse a negative or non-finite power, and a SoC after charging that is not finite or
+  // lies below the SoC charged from or above full.
+  double battery_power_w(double soc, double capacity_j) const override;
   double time_to_charge_s(double soc_from, double soc_to, double capacity_j) const override;
-  double soc_after(double soc_from, double duration_s, double capacity_j) const override {
-    return guarded_call(name_, instance_, "soc_after",
-                        [&] { return charger_.soc_after(soc_from, duration_s, capacity_j); });
-  }
+  double soc_after(double soc_from, double duration_s, double capacity_j) const override;
 
  private:
   const sdk::ChargerModel& charger_;
@@ -68,9 +68,9 @@ class GuardedWind final : public sdk::WindModel {
  public:
   GuardedWind(const sdk::WindModel& wind, std::string name, std::string instance)
       : wind_(wind), name_(std::move(name)), instance_(std::move(instance)) {}
-  sdk::WindVector wind(const sdk::WindQuery& query) const override {
-    return guarded_call(name_, instance_, "wind", [&] { return wind_.wind(query); });
-  }
+  // Also refuses a non-finite wind or one faster than kMaxWindSpeed, naming the plugin and the
+  // query: a NaN would otherwise fly as calm air.
+  sdk::WindVector wind(const sdk::WindQuery& query) const override;
 
  private:
   const sdk::WindModel& wind_;
@@ -84,12 +84,9 @@ class GuardedAircraft final : public sdk::AircraftModel {
   template <class I>
   explicit GuardedAircraft(const PluginInstance<I>& p)
       : GuardedAircraft(*p, p.name(), p.instance()) {}
-  sdk::AircraftSpec spec() const override {
-    return guarded_call(name_, instance_, "spec", [&] { return aircraft_.spec(); });
-  }
-  double power_w(const sdk::PowerQuery& query) const override {
-    return guarded_call(name_, instance_, "power_w", [&] { return aircraft_.power_w(query); });
-  }
+  // Also refuse a specification outside its physical ranges and a non-finite power.
+  sdk::AircraftSpec spec() const override;
+  double power_w(const sdk::PowerQuery& query) const override;
 
  private:
   const sdk::AircraftModel& aircraft_;

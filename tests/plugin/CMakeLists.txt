@@ -7,7 +7,7 @@ foreach(case good declared bad_declaration crash_on_load wrong_abi wrong_manifes
   list(APPEND test_plugin_targets vertisim_test_${case})
 endforeach()
 
-add_executable(plugin_test catalog_test.cpp search_path_test.cpp)
+add_executable(plugin_test catalog_test.cpp guarded_models_test.cpp search_path_test.cpp)
 target_link_libraries(plugin_test PRIVATE vertisim_plugin GTest::gtest_main)
 target_compile_definitions(plugin_test PRIVATE
   VERTISIM_TEST_PLUGIN_ROOT="${test_plugin_root}"

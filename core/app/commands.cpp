@@ -59,6 +59,7 @@ int run_command(const GlobalOptions& global, const ScenarioOptions& scenario_opt
   RunOptions run;
   run.output_dir = options.output_dir;
   run.write_outputs = !options.no_outputs;
+  run.strict = options.strict;
   const RunReport report = run_scenario(scenario, plugins, run);
   print_summary(scenario, report);
   if (!options.result.empty()) {

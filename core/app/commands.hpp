@@ -25,6 +25,7 @@ struct ScenarioOptions {
 struct RunCommandOptions {
   std::optional<std::filesystem::path> output_dir;
   bool no_outputs = false;
+  bool strict = false;  // RunOptions::strict
   // Also write the summary's metrics here, one a line: name TAB value TAB unit (%.17g), atomically.
   std::filesystem::path result;
 };

@@ -77,6 +77,9 @@ int main(int argc, char** argv) {
   run->add_option("-o,--output", run_options.output_dir,
                   "Output folder (default: the scenario's outputs.dir)");
   run->add_flag("--no-outputs", run_options.no_outputs, "Simulate without writing any output");
+  run->add_flag("--strict", run_options.strict,
+                "Fail the run when a dispatch command is rejected or an aircraft lands below its "
+                "reserve SoC (otherwise only counted in the metrics)");
   run->add_option("--result", run_options.result,
                   "Also write the metrics here, one a line: name TAB value TAB unit (what "
                   "`vertisim sweep` reads back from each run)");

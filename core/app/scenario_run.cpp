@@ -320,6 +320,24 @@ sdk::RunPlan obtain_plan(const config::Scenario& scenario, ScenarioPlugins& plug
   return run;
 }
 
+// --strict: what a run tolerates and reports in its metrics, made an error: dispatch commands
+// the host rejected and landings below the reserve SoC.
+static void check_strict(const sdk::RunSummary& summary) {
+  std::string why;
+  for (const sdk::Metric& m : summary.metrics) {
+    if (m.name == "dispatch.rejected_commands" && m.value > 0)
+      why += "; " + std::to_string(static_cast<long long>(m.value)) +
+             " dispatch commands were rejected";
+    if (m.name == "aircraft.reserve_violations" && m.value > 0)
+      why += "; " + std::to_string(static_cast<long long>(m.value)) +
+             " landings were below the reserve SoC";
+  }
+  if (!why.empty())
+    throw std::runtime_error("--strict: the run is not clean:" + why.substr(1) +
+                             " (the log's warnings say which; without --strict they are only "
+                             "counted)");
+}
+
 RunReport run_scenario(const config::Scenario& scenario, ScenarioPlugins& plugins,
                        const RunOptions& options) {
   RunReport report;
@@ -418,6 +436,7 @@ RunReport run_scenario(const config::Scenario& scenario, ScenarioPlugins& plugin
       for (const auto& f : report.audit.failures) all += "\n  " + f;
       throw std::runtime_error("end-of-run audit failed:" + all);
     }
+    if (options.strict) check_strict(report.summary);
     if (outputs) {
       for (auto& s : plugins.outputs)
         s.call("finish", [&](sdk::OutputSink& sink) { sink.finish(report.summary); });

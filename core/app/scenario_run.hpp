@@ -26,7 +26,8 @@ namespace vertisim::app {
 struct HostOptions {
   std::vector<std::filesystem::path> plugin_paths;  // --plugin-path, first in the search order
   bool read_environment = true;                     // honour VERTISIM_PLUGIN_PATH
-  bool probe_libraries = false;  // load each library in a child first (PluginCatalog::set_probe_in_child)
+  bool probe_libraries =
+      false;  // load each library in a child first (PluginCatalog::set_probe_in_child)
 };
 
 // The search path for a scenario (or none) and the catalog of every library found on it.
@@ -96,6 +97,9 @@ sdk::RunPlan obtain_plan(const config::Scenario& scenario, ScenarioPlugins& plug
 struct RunOptions {
   std::optional<std::filesystem::path> output_dir;  // overrides outputs.dir
   bool write_outputs = true;
+  // Fail the run (no outputs published) when a dispatch command was rejected or an aircraft
+  // landed below its reserve SoC, instead of only counting them in the metrics.
+  bool strict = false;
   // Given by callers that run one scenario many times (the study's validation runs); each must
   // outlive the run.
   const sdk::WindModel* wind = nullptr;                            // instead of plugins.wind

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -732,4 +733,28 @@ TEST(Cli, CompareWithReplicationsCountsTheFailedRunsOfAVariant) {
   const auto w5 = csv_line(table, "flights.flown,1,w5,");
   ASSERT_EQ(w5.size(), 12u) << table;
   EXPECT_EQ(w5[8], "") << table;  // the baseline
+}
+
+// --strict turns what a run only counts into a failure: the optimized dispatch on a coarse
+// 10-min grid lands one aircraft below its reserve SoC (aircraft.reserve_violations = 1).
+TEST(Cli, StrictFailsARunWithAReserveViolationAndPublishesNothing) {
+  const TempFolder folder("strict");
+  const std::string coarse = kDefaultScenario +
+                             " --set plugins.dispatch.plugin=dispatch.optimized"
+                             " --set 'plugins.dispatch.params={}' --set planning.soc_levels=8"
+                             " --set 'planning.step=10 min'";
+  const Result counted = vertisim("run " + coarse + " --no-outputs");
+  ASSERT_EQ(counted.exit_code, 0) << counted.output;
+  EXPECT_TRUE(std::regex_search(counted.output, std::regex(R"(aircraft.reserve_violations\s+1\s)")))
+      << counted.output;
+  const fs::path out = folder.path() / "out";
+  const Result strict = vertisim("run " + coarse + " --strict -o " + out.string());
+  EXPECT_EQ(strict.exit_code, 1) << strict.output;
+  EXPECT_NE(strict.output.find("vertisim: error: --strict: the run is not clean: 1 landings were "
+                               "below the reserve SoC"),
+            std::string::npos)
+      << strict.output;
+  EXPECT_FALSE(fs::exists(out / "summary.json")) << "a failed run publishes no outputs";
+  // A clean run passes --strict.
+  EXPECT_EQ(vertisim("run " + kDefaultScenario + " --strict --no-outputs").exit_code, 0);
 }

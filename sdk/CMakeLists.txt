@@ -7,6 +7,7 @@ add_library(vertisim_sdk STATIC
   src/network.cpp
   src/params.cpp
   src/plugin.cpp
+  src/text_lines.cpp
   src/trip_formation.cpp
   src/units.cpp
   src/utc_time.cpp)

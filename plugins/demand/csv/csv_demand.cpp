@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "vertisim/sdk/network.hpp"
+#include "vertisim/sdk/text_lines.hpp"
 #include "vertisim/sdk/utc_time.hpp"
 
 namespace vertisim::plugins {
@@ -24,33 +25,6 @@ constexpr std::size_t kMaxQuoted = 60;  // characters of a value quoted in a mes
 std::string clip(std::string_view s) {
   if (s.size() <= kMaxQuoted) return std::string(s);
   return std::string(s.substr(0, kMaxQuoted)) + "... (" + std::to_string(s.size()) + " characters)";
-}
-
-// One line (without '\n') of at most CsvDemand::kMaxLineBytes characters into `out`; false at
-// the end of the input. Returns through `too_long` / `too_big` instead of reading on when the
-// line or the input (counted in `total`) passes its limit.
-bool read_line(std::istream& in, std::string& out, std::size_t& total, bool& too_long,
-               bool& too_big) {
-  out.clear();
-  std::streambuf* sb = in.rdbuf();
-  if (sb == nullptr) return false;
-  while (true) {
-    const int c = sb->sbumpc();
-    if (c == std::char_traits<char>::eof()) {
-      in.setstate(std::ios::eofbit);
-      return !out.empty();
-    }
-    if (++total > CsvDemand::kMaxFileBytes) {
-      too_big = true;
-      return true;
-    }
-    if (c == '\n') return true;
-    if (out.size() >= CsvDemand::kMaxLineBytes) {
-      too_long = true;
-      return true;
-    }
-    out.push_back(static_cast<char>(c));
-  }
 }
 
 struct Field {
@@ -175,14 +149,15 @@ void CsvDemand::configure(const sdk::PluginContext& context) {
   double previous_time = 0.0;
   int previous_line = 0;  // 0: no row yet
   std::size_t total_bytes = 0;
-  bool too_long = false, too_big = false;
-  while (read_line(in, text, total_bytes, too_long, too_big)) {
+  const sdk::LineLimits limits{CsvDemand::kMaxLineBytes, CsvDemand::kMaxFileBytes};
+  for (sdk::LineRead status;
+       (status = sdk::read_line_within(in, text, total_bytes, limits)) != sdk::LineRead::end;) {
     ++line_number;
-    if (too_big)
+    if (status == sdk::LineRead::input_too_large)
       fail(line_number, 1,
            "the file is larger than " + std::to_string(kMaxFileBytes >> 20) +
                " MiB, the reader's limit");
-    if (too_long)
+    if (status == sdk::LineRead::line_too_long)
       fail(line_number, 1,
            "the line is longer than " + std::to_string(kMaxLineBytes) +
                " characters, the reader's limit",

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "vertisim/sdk/params.hpp"
+#include "vertisim/sdk/text_lines.hpp"
 #include "vertisim/sdk/units.hpp"
 #include "vertisim/sdk/utc_time.hpp"
 #include "vertisim/sdk/wind_model.hpp"
@@ -158,34 +159,6 @@ struct Reader {
 
 using Key = std::tuple<double, double, double>;  // lat, lon, altitude (SI)
 
-// Reads one line (without its '\n') into `out`; false at the end of the input. Counts the bytes
-// read into `total`; a line longer than kMaxLineBytes or an input beyond kMaxFileBytes stops
-// the reader with an error.
-bool read_line(std::istream& in, std::string& out, std::size_t& total, Reader& r) {
-  out.clear();
-  std::streambuf* sb = in.rdbuf();
-  if (sb == nullptr) return false;
-  while (true) {
-    const int c = sb->sbumpc();
-    if (c == std::char_traits<char>::eof()) {
-      in.setstate(std::ios::eofbit);
-      return !out.empty();
-    }
-    if (++total > kMaxFileBytes) {
-      ++r.line;
-      r.fail("the wind file is larger than " + std::to_string(kMaxFileBytes >> 20) +
-             " MiB, the reader's limit; crop it in time or space");
-    }
-    if (c == '\n') return true;
-    if (out.size() >= kMaxLineBytes) {
-      ++r.line;
-      r.fail("line longer than " + std::to_string(kMaxLineBytes) +
-             " characters, the reader's limit (is this a wind CSV file?)");
-    }
-    out.push_back(static_cast<char>(c));
-  }
-}
-
 }  // namespace
 
 WindField read_wind_csv(const std::string& path) {
@@ -316,8 +289,16 @@ WindField read_wind_csv(std::istream& in, const std::string& name) {
     std::fill(seen.begin(), seen.end(), 0);
   };
 
-  while (read_line(in, text, total_bytes, r)) {
+  for (sdk::LineRead status;
+       (status = sdk::read_line_within(in, text, total_bytes, {kMaxLineBytes, kMaxFileBytes})) !=
+       sdk::LineRead::end;) {
     ++r.line;
+    if (status == sdk::LineRead::input_too_large)
+      r.fail("the wind file is larger than " + std::to_string(kMaxFileBytes >> 20) +
+             " MiB, the reader's limit; crop it in time or space");
+    if (status == sdk::LineRead::line_too_long)
+      r.fail("line longer than " + std::to_string(kMaxLineBytes) +
+             " characters, the reader's limit (is this a wind CSV file?)");
     const std::string_view line = trim(text);
     if (line.empty()) continue;
     if (line.front() == '#') {

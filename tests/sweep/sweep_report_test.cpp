@@ -322,7 +322,8 @@ TEST(SweepReport, ADatabaseThatIsNotOneIsOneClearError) {
 // The figures: python/vertisim_figures.py --sweep, run by the report, PNG and SVG of both kinds
 // per reported metric, linked and embedded by the HTML, byte-identical when drawn again.
 TEST(SweepReport, FiguresAreDrawnLinkedAndDeterministic) {
-  if (!fs::exists("/usr/bin/python3")) GTEST_SKIP() << "no /usr/bin/python3";
+  // Debian's python3 with matplotlib (scripts/setup.sh installs both): a missing one fails.
+  ASSERT_TRUE(fs::exists("/usr/bin/python3")) << "no /usr/bin/python3: run scripts/setup.sh";
   const TempFolder folder("figures");
   make_sweep_database(folder.path() / "sweep.sqlite");
   SweepReportOptions options;

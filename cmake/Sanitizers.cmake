@@ -14,6 +14,17 @@ if(VERTISIM_SANITIZE)
     "-fsanitize=${VERTISIM_SANITIZE}" -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_compile_options(${VERTISIM_SANITIZER_FLAGS})
   add_link_options("-fsanitize=${VERTISIM_SANITIZE}")
+  if(VERTISIM_SANITIZE MATCHES "address|leak")
+    # ecCodes (in wind.grib2) and libgomp (which ecCodes loads) keep allocations in their own
+    # data: libgomp 8 bytes from its constructor, ecCodes what it builds for a malformed message.
+    # Unloaded with the plugin, those blocks become unreachable and LeakSanitizer reports them at
+    # exit from "<unknown module>" or a wrong one (the library is gone), which no suppression can
+    # name without also hiding the leaks of every unloaded plugin. Sanitized executables therefore
+    # load both themselves, so they stay loaded to the end: libgomp's block stays reachable, and
+    # ecCodes' leaks carry its name for tests/sanitizers/lsan.supp. (Checked: dlopen + dlclose of
+    # libgomp.so.1 alone leaks those 8 bytes.)
+    add_link_options("$<$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>:LINKER:--push-state,--no-as-needed,-leccodes,-lgomp,--pop-state>")
+  endif()
   message(STATUS "VertiSim++: sanitizers ${VERTISIM_SANITIZE} on every target")
 endif()
 

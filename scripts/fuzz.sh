@@ -42,12 +42,7 @@ for target in "${targets[@]}"; do
   log="$build/fuzz-$target.log"
   echo "fuzz: $target for ${seconds} s"
   rc=0
-  lsan="$LSAN_OPTIONS"
-  if [ "$target" = grib2 ]; then
-    # ecCodes leaks on malformed messages (the file says why and what that could hide).
-    lsan="suppressions=$root/tests/sanitizers/lsan-malformed-grib2.supp"
-  fi
-  LSAN_OPTIONS="$lsan" "$exe" "$corpus" "$root/tests/fuzz/$target" -max_total_time="$seconds" -timeout=10 \
+  "$exe" "$corpus" "$root/tests/fuzz/$target" -max_total_time="$seconds" -timeout=10 \
     -rss_limit_mb=2560 -print_final_stats=1 -artifact_prefix="$artifacts/" >"$log" 2>&1 || rc=$?
   runs="$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)"
   if ((rc == 0)); then

@@ -28,12 +28,12 @@ foreach(target IN LISTS vertisim_fuzz_targets)
     add_executable(${exe} ${target}_fuzz.cpp replay_main.cpp)
     add_test(NAME fuzz.${target}.replay COMMAND ${exe} "${CMAKE_CURRENT_SOURCE_DIR}/${target}")
     set_tests_properties(fuzz.${target}.replay PROPERTIES LABELS fuzz TIMEOUT 300)
-    if(target STREQUAL "grib2" AND VERTISIM_SANITIZE)
-      # ecCodes leaks on malformed messages (tests/sanitizers/lsan-malformed-grib2.supp).
-      set_tests_properties(fuzz.grib2.replay PROPERTIES ENVIRONMENT
-        "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizers/lsan-malformed-grib2.supp")
-    endif()
   endif()
   target_link_libraries(${exe} PRIVATE ${vertisim_fuzz_libs_${target}})
+  if(target STREQUAL "grib2")
+    # The target counts the ecCodes handles the reader creates and deletes (grib2_fuzz.cpp).
+    target_link_options(${exe} PRIVATE
+      "LINKER:--wrap=codes_handle_new_from_file,--wrap=codes_handle_delete")
+  endif()
   target_include_directories(${exe} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 endforeach()

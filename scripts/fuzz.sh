@@ -51,7 +51,7 @@ for target in "${targets[@]}"; do
   fi
   failed+=("$target")
   echo "fuzz: $target FAILED (exit $rc) after ${runs:-?} inputs; log $log:" >&2
-  grep -E "ERROR|SUMMARY|runtime error|invariant|terminate|what\(\)|Test unit written" "$log" \
+  grep -v "^ECCODES" "$log" | grep -E "ERROR|SUMMARY|runtime error|invariant|terminate|what\(\)|Test unit written" \
     | head -20 >&2 || tail -30 "$log" >&2
   for f in "$artifacts"/*; do
     [ -f "$f" ] || continue

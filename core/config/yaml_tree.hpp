@@ -12,6 +12,8 @@
 // - Anchors and aliases are resolved into copies; the YAML 1.1 merge key (`<<: *base`, or a list
 //   of aliases) copies the entries of the merged maps that the map does not set itself.
 // - Only one document per text; an empty text is a null node.
+// - The text must be UTF-8 (the only bytes to_yaml can write back): other bytes are an error at
+//   their line and column, "<file>:<line>:<col>: not valid UTF-8 (byte 0xe9); <hint>".
 // - Syntax errors are sdk::ParamError "<file>:<line>:<col>: <key.path>: invalid YAML: <message>",
 //   the key path being where the parser was when it failed.
 
@@ -37,9 +39,12 @@ inline constexpr std::size_t kMaxYamlFileBytes = std::size_t{16} << 20;
 // first NUL or past the limit.
 sdk::ParamNode load_yaml_file(const std::filesystem::path& file);
 
-// Emits `node` as block-style YAML (short lists and maps of scalars in flow style). Parsing the
-// result gives back the same tree (marks aside): strings that would read as null or that need
-// quoting are quoted.
+// Emits `node` as block-style YAML (short lists and maps of scalars in flow style), in yaml-cpp's
+// emitter layout with an indent of 2. Parsing the result gives back the same tree (marks aside),
+// and emitting that again gives the same text: strings that would read otherwise are
+// double-quoted, control characters (and NEL, BOM, U+2028/9) written as escapes ("\r", "\x01").
+// A key or scalar that is not valid UTF-8 (parse_yaml gives none; a tree built or changed in
+// code may hold one, e.g. a --set key path) has no YAML form: a ParamError at its mark.
 std::string to_yaml(const sdk::ParamNode& node);
 
 }  // namespace vertisim::config

@@ -214,5 +214,172 @@ TEST(YamlTree, ToYamlRoundTrips) {
   EXPECT_TRUE(same_tree(parse(to_yaml(ParamNode{})), ParamNode{}));
 }
 
+// The layout of to_yaml is yaml-cpp's emitter's with an indent of 2, which to_yaml used before
+// it wrote YAML itself: the scenario and study texts it records keep their bytes.
+TEST(YamlTree, ToYamlLayoutIsUnchanged) {
+  const std::string text =
+      "name: bay-area\n"
+      "seed: 7\n"
+      "position: {lat: 36.587, lon: -121.843}\n"
+      "network:\n"
+      "  vertiports:\n"
+      "    - id: SFO\n"
+      "      chargers: [1, 2]\n"
+      "      notes: \"first line\\nsecond: line\"\n"
+      "    -\n"
+      "      - nested\n"
+      "      - [a, b]\n"
+      "      - {}\n"
+      "    - ~\n"
+      "  \"key: with colon\": [\"- x\", \"a,b\", \"#c\", \"\", \"null\", yes]\n"
+      "  tab: \"a\\tb\"\n"
+      "  quote: \"\\\"hi\\\" \\\\o/\"\n"
+      "  plain: say \"hi\" \\o/\n"
+      "  ...: x\n"
+      "  ---: y\n";
+  EXPECT_EQ(to_yaml(parse(text)), text);
+  // A key longer than 1024 bytes gets a line of its own; its value follows ": ".
+  ParamNode root = ParamNode::make_map();
+  const std::string key(1100, 'k');
+  root.set(key,
+           parse("[a, {b: c, d: [e, f, g, h, i, j, k, l, m, n, o, p, q, r, s, t, u, v, w, x]}]"));
+  EXPECT_EQ(to_yaml(root),
+            "? " + key +
+                "\n"
+                ": - a\n"
+                "  - b: c\n"
+                "    d: [e, f, g, h, i, j, k, l, m, n, o, p, q, r, s, t, u, v, w, x]\n");
+}
+
+// What parse_yaml() would misread if written plain: document markers at the start of a line,
+// the merge key, keys whose quoted form is longer than the 1024 bytes a key may have on the
+// line of its value.
+TEST(YamlTree, ToYamlQuotesWhatWouldReadOtherwise) {
+  ParamNode root = ParamNode::make_map();
+  root.set("--- a", ParamNode::make_scalar("1"));
+  root.set("<<", ParamNode::make_scalar("2"));
+  const std::string quoted_key(1023, '#');  // 1025 bytes quoted
+  root.set(quoted_key, ParamNode::make_scalar("3"));
+  const std::string emitted = to_yaml(root);
+  EXPECT_EQ(emitted, "\"--- a\": 1\n\"<<\": 2\n? \"" + quoted_key + "\"\n: 3\n");
+  EXPECT_TRUE(same_tree(parse(emitted), root)) << emitted;
+  EXPECT_EQ(to_yaml(ParamNode::make_scalar("...")), "\"...\"\n");
+  EXPECT_EQ(to_yaml(ParamNode::make_scalar("--- x")), "\"--- x\"\n");
+  EXPECT_EQ(to_yaml(parse("[---, ...]")), "[---, ...]\n");  // not at the start of a line
+}
+
+// Every string reads back as itself, and writing it again gives the same text.
+void expect_round_trip(const ParamNode& tree) {
+  const std::string emitted = to_yaml(tree);
+  const ParamNode back = parse_yaml(emitted, "emitted");
+  EXPECT_TRUE(same_tree(back, tree)) << emitted;
+  EXPECT_EQ(to_yaml(back), emitted);
+}
+
+// A tree holding `s` as a root scalar, as keys and values of block and flow maps, and as items
+// of block and flow lists, nested.
+ParamNode everywhere(const std::string& s) {
+  ParamNode flow_list = ParamNode::make_sequence();
+  flow_list.items = {ParamNode::make_scalar(s), ParamNode{}};
+  ParamNode flow_map = ParamNode::make_map();
+  flow_map.set(s, ParamNode::make_scalar(s));
+  ParamNode inner = ParamNode::make_map();
+  inner.set(s, flow_list);
+  inner.set("nested " + s, flow_map);
+  ParamNode list = ParamNode::make_sequence();
+  list.items = {ParamNode::make_scalar(s), inner, flow_list};
+  ParamNode root = ParamNode::make_map();
+  root.set(s, list);
+  root.set("x" + s, ParamNode::make_scalar("text " + s + " more"));
+  return root;
+}
+
+TEST(YamlTree, ToYamlEscapesControlCharacters) {
+  // yaml-cpp's emitter wrote a lone "\r" plain, which reads back as null; raw control characters
+  // are no YAML (and 0x04 ends yaml-cpp's input).
+  EXPECT_EQ(to_yaml(ParamNode::make_scalar("\r")), "\"\\r\"\n");
+  EXPECT_EQ(to_yaml(ParamNode::make_scalar(std::string("a\0b", 3))), "\"a\\0b\"\n");
+  EXPECT_EQ(to_yaml(ParamNode::make_scalar("\a\b\t\n\v\f\r\x1b")),
+            "\"\\a\\b\\t\\n\\v\\f\\r\\e\"\n");
+  EXPECT_EQ(to_yaml(ParamNode::make_scalar("\x01\x04\x1f\x7f")), "\"\\x01\\x04\\x1f\\x7f\"\n");
+  // C1 controls (NEL), the byte order mark, the line and paragraph separators.
+  EXPECT_EQ(to_yaml(ParamNode::make_scalar("\xc2\x85\xc2\x9f\xef\xbb\xbf\xe2\x80\xa8\xe2\x80\xa9")),
+            "\"\\x85\\x9f\\ufeff\\u2028\\u2029\"\n");
+  ParamNode key = ParamNode::make_map();
+  key.set("a\rb", ParamNode::make_scalar("\x7f"));
+  EXPECT_EQ(to_yaml(key), "{\"a\\rb\": \"\\x7f\"}\n");
+
+  for (int c = 0; c < 0x20; ++c) {
+    SCOPED_TRACE("character " + std::to_string(c));
+    expect_round_trip(everywhere(std::string(1, static_cast<char>(c))));
+  }
+  for (const std::string& s :
+       {std::string("\x7f"), std::string("\r\n"), std::string("a\rb"), std::string("\0\0", 2),
+        std::string("\xc2\x80"), std::string("\xc2\x85"),
+        std::string("\xef\xbb\xbf"
+                    "x"),
+        std::string("\xe2\x80\xa8"), std::string(" \r "), std::string("-\r"),
+        std::string("\"\\\r'")}) {
+    SCOPED_TRACE("string '" + s + "'");
+    expect_round_trip(everywhere(s));
+  }
+}
+
+TEST(YamlTree, ToYamlKeepsUtf8Text) {
+  // Written as it is, quoted only where an ASCII string would be.
+  EXPECT_EQ(to_yaml(parse("name: Zürich\nnote: 'Zürich: 5 km'\nlist: [Zürich, 東京, 🚁]\n")),
+            "name: Zürich\nnote: \"Zürich: 5 km\"\nlist: [Zürich, 東京, 🚁]\n");
+  for (const std::string& s :
+       {std::string("Zürich"), std::string("\xc2\xa0"), std::string("\xef\xbf\xbe\xef\xbf\xbf"),
+        std::string("\xf4\x8f\xbf\xbf"), std::string("\xed\x9f\xbf\xee\x80\x80"),
+        std::string("Zü\rrich")}) {
+    SCOPED_TRACE("string '" + s + "'");
+    expect_round_trip(everywhere(s));
+  }
+}
+
+// No escape gives back a byte that is not UTF-8 ("\xe9" reads as U+00E9, the bytes c3 a9), so
+// such text is refused where it is read, and to_yaml refuses a tree built with it.
+TEST(YamlTree, InvalidUtf8IsRefused) {
+  const std::string hint =
+      "; YAML text is UTF-8 (convert a file saved as Latin-1 with iconv -f latin1 -t utf-8)";
+  EXPECT_EQ(error_of([] { parse("name: Z\xfcrich\n"); }),
+            "s.yaml:1:8: not valid UTF-8 (byte 0xfc)" + hint);
+  EXPECT_EQ(error_of([] { parse("a: 1\n# caf\xe9\n"); }),
+            "s.yaml:2:6: not valid UTF-8 (byte 0xe9)" + hint);
+  EXPECT_EQ(error_of([] { parse("a: \"\xc3\"\n"); }),
+            "s.yaml:1:5: not valid UTF-8 (byte 0xc3)" + hint);
+  EXPECT_EQ(error_of([] { parse("a: b\xc3"); }), "s.yaml:1:5: not valid UTF-8 (byte 0xc3)" + hint);
+  EXPECT_EQ(error_of([] { parse("\xc0\xaf: 1\n"); }),  // overlong '/'
+            "s.yaml:1:1: not valid UTF-8 (byte 0xc0)" + hint);
+  EXPECT_EQ(error_of([] { parse("- \xed\xa0\x80\n"); }),  // a surrogate
+            "s.yaml:1:3: not valid UTF-8 (byte 0xed)" + hint);
+  EXPECT_EQ(error_of([] { parse("- \xf4\x90\x80\x80\n"); }),  // above U+10FFFF
+            "s.yaml:1:3: not valid UTF-8 (byte 0xf4)" + hint);
+  // yaml-cpp reads a text starting with zero bytes as UTF-32 and decodes it without checking:
+  // here U+110000, past Unicode.
+  const std::string utf32("\0\0\0a\0\0\0:\0\0\0 \0\x11\0\0", 16);
+  EXPECT_EQ(error_of([&] { parse(utf32); }),
+            "s.yaml:1:4: a: not valid UTF-8 (a code point outside Unicode)" + hint);
+
+  const testing::TempDir dir;
+  const auto file = dir.write("latin1.yaml", "name: x\ndescription: caf\xe9\n");
+  EXPECT_EQ(error_of([&] { load_yaml_file(file); }),
+            file.string() + ":2:17: not valid UTF-8 (byte 0xe9)" + hint);
+
+  ParamNode root = ParamNode::make_map(sdk::SourceMark{"built", 1, 1});
+  ParamNode& params = root.set("params", ParamNode::make_map());
+  params.entries.push_back(
+      sdk::ParamEntry{"caf\xe9", ParamNode::make_scalar("1"), sdk::SourceMark{"--set", 1, 8}});
+  EXPECT_EQ(error_of([&] { to_yaml(root); }),
+            "--set:1:8: params: a key is not valid UTF-8 (byte 0xe9 at offset 3), so it cannot be "
+            "written as YAML");
+  params.entries.clear();
+  root.set("name", ParamNode::make_scalar("\xff", sdk::SourceMark{"--set", 1, 6}));
+  EXPECT_EQ(error_of([&] { to_yaml(root); }),
+            "--set:1:6: name: the value is not valid UTF-8 (byte 0xff at offset 0), so it cannot "
+            "be written as YAML");
+}
+
 }  // namespace
 }  // namespace vertisim::config

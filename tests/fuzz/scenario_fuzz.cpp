@@ -1,7 +1,8 @@
 // Fuzz target: the scenario loader and --set overrides (core/config). The input is a YAML
 // scenario, optionally followed by a line "%%" and one `key.path=value` override per line, as
 // `vertisim run FILE --set ...` takes them; the tree is parsed, round-tripped through to_yaml
-// (whose result must parse back to the same text), overridden and validated.
+// (whose result must parse back to the same tree and be written again the same), overridden and
+// validated.
 
 #include <cstddef>
 #include <cstdint>
@@ -41,39 +42,42 @@ Input split(std::string_view text) {
   return input;
 }
 
-bool has_control(std::string_view s) {
-  for (const char c : s)
-    if ((static_cast<unsigned char>(c) < 0x20 && c != '\n' && c != '\t') || c == 0x7f ||
-        static_cast<unsigned char>(c) >= 0x80)
-      return true;
-  return false;
+bool same_tree(const sdk::ParamNode& a, const sdk::ParamNode& b) {
+  if (a.type != b.type || a.scalar != b.scalar || a.items.size() != b.items.size() ||
+      a.entries.size() != b.entries.size())
+    return false;
+  for (std::size_t i = 0; i < a.items.size(); ++i)
+    if (!same_tree(a.items[i], b.items[i])) return false;
+  for (std::size_t i = 0; i < a.entries.size(); ++i)
+    if (a.entries[i].key != b.entries[i].key || !same_tree(a.entries[i].value, b.entries[i].value))
+      return false;
+  return true;
 }
 
-// Whether a key or scalar of `node` holds a control character other than tab and newline, or a
-// byte above 0x7f. yaml-cpp's emitter writes the former unquoted (a lone "\r" comes out as a
-// plain "\r", which reads back as null) and rewrites invalid UTF-8, so to_yaml's round trip does
-// not hold for them yet: the round-trip check below skips these trees (a known finding,
-// tests/fuzz/README.md).
-bool has_control(const sdk::ParamNode& node) {
-  if (node.type == sdk::ParamNode::Type::scalar) return has_control(node.scalar);
-  for (const auto& item : node.items)
-    if (has_control(item)) return true;
-  for (const auto& e : node.entries)
-    if (has_control(e.key) || has_control(e.value)) return true;
-  return false;
-}
-
-// to_yaml promises a text that parses back to the same tree.
+// to_yaml promises, for every tree parse_yaml gives (whose strings it has checked to be UTF-8),
+// a text that parses back to the same tree (marks aside) and is written again the same.
 void check_round_trip(const sdk::ParamNode& tree) {
-  const std::string emitted = config::to_yaml(tree);
-  std::string again;
+  std::string emitted;
   try {
-    again = config::to_yaml(config::parse_yaml(emitted, "emitted.yaml"));
+    emitted = config::to_yaml(tree);
+  } catch (const std::runtime_error& e) {
+    std::fprintf(stderr, "to_yaml refused a parsed tree: %s\n", e.what());
+    fuzz::check(false, "to_yaml(tree) writes the tree");
+  }
+  sdk::ParamNode back;
+  try {
+    back = config::parse_yaml(emitted, "emitted.yaml");
   } catch (const std::runtime_error& e) {
     std::fprintf(stderr, "to_yaml wrote YAML its parser refuses: %s\n--- emitted:\n%s\n", e.what(),
                  emitted.c_str());
     fuzz::check(false, "to_yaml(tree) parses");
   }
+  if (!same_tree(back, tree)) {
+    std::fprintf(stderr, "--- to_yaml(tree):\n%s\n--- reads back as:\n%s\n", emitted.c_str(),
+                 config::to_yaml(back).c_str());
+    fuzz::check(false, "parse_yaml(to_yaml(tree)) == tree");
+  }
+  const std::string again = config::to_yaml(back);
   if (again != emitted) {
     std::fprintf(stderr, "--- to_yaml(tree):\n%s\n--- to_yaml(parse_yaml(to_yaml(tree))):\n%s\n",
                  emitted.c_str(), again.c_str());
@@ -91,7 +95,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const std::runtime_error&) {
     return 0;
   }
-  if (!has_control(tree)) check_round_trip(tree);
+  check_round_trip(tree);
 
   fuzz::expect_accept_or_reject([&] {
     for (const std::string_view assignment : input.overrides)

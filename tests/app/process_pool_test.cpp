@@ -1,6 +1,7 @@
 // Tests of the process pool with /bin/sh children. They assert behaviour, never speed: where
-// children must overlap they wait for each other through marker files, and time bounds are only
-// loose upper limits far above the time limits involved, so machine load does not matter.
+// children must overlap they wait for each other through marker files, a child that must be
+// stopped sleeps far longer than any bound (kLongSleep), and the bounds (kHungS) are only there
+// to end a test whose pool hangs, so machine load does not matter.
 #include "app/process_pool.hpp"
 
 #include <gtest/gtest.h>
@@ -35,6 +36,13 @@ using vertisim::app::ProcessResult;
 using Clock = std::chrono::steady_clock;
 using test_support::read_file;
 
+// What a passing test needs is at most about 1 s: time limits and grace periods of 0.3-1 s, the
+// one `sleep 1` below, and a few shells starting. Only a hung pool or a hung machine takes kHungS.
+constexpr double kHungS = 120.0;
+// A job that only the pool may end: it sleeps well past kHungS, so a pool that fails to stop it
+// cannot pass the bound by the job ending on its own.
+const std::string kLongSleep = "sleep 600";
+
 // A temporary folder whose `/` gives paths as strings, for shell command lines.
 struct TempDir : test_support::TempFolder {
   TempDir() : TempFolder("pool") {}
@@ -54,8 +62,8 @@ pid_t read_pid(const fs::path& path) {
 }
 
 template <class Predicate>
-bool eventually(Predicate predicate, std::chrono::seconds limit = std::chrono::seconds(20)) {
-  const auto until = Clock::now() + limit;
+bool eventually(Predicate predicate) {
+  const auto until = Clock::now() + std::chrono::duration<double>(kHungS);
   while (!predicate()) {
     if (Clock::now() > until) return false;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -209,9 +217,11 @@ TEST(ProcessPool, EmptyProgramIsACallerError) {
 TEST(ProcessPool, LogWorkingDirectoryStdinDescriptorsAndSignalMask) {
   TempDir dir;
   fs::create_directory(dir.path() / "work");
-  // Our stdin becomes a pipe nobody writes to: a child that inherited it would block in `cat`.
+  // Our stdin becomes a pipe whose write end is closed: a child that inherited it would read it
+  // to its end at once, and show it as fd 0 (the check below), without any time limit.
   int stdin_pipe[2];
   ASSERT_EQ(::pipe(stdin_pipe), 0);
+  ::close(stdin_pipe[1]);
   const int saved_stdin = ::dup(STDIN_FILENO);
   ASSERT_GE(saved_stdin, 0);
   ::dup2(stdin_pipe[0], STDIN_FILENO);
@@ -231,7 +241,6 @@ TEST(ProcessPool, LogWorkingDirectoryStdinDescriptorsAndSignalMask) {
                      "if [ -e /proc/$$/fd/57 ]; then echo fd-leaked; else echo fd-clean; fi",
                      dir / "io.log");
   io.working_dir = dir.path() / "work";
-  io.time_limit_s = 10;  // ends the test if `cat` blocks
   // The mask is read by the exec'd program itself: a shell blocks signals while it waits.
   ProcessJob mask;
   mask.id = "mask";
@@ -245,7 +254,6 @@ TEST(ProcessPool, LogWorkingDirectoryStdinDescriptorsAndSignalMask) {
   ::dup2(saved_stdin, STDIN_FILENO);
   ::close(saved_stdin);
   ::close(stdin_pipe[0]);
-  ::close(stdin_pipe[1]);
 
   ASSERT_TRUE(results[0].succeeded()) << describe(results[0]);
   const std::string log = read_file(dir / "io.log");
@@ -269,13 +277,14 @@ TEST(ProcessPool, JobsLimitIsRespectedAndReached) {
     std::vector<ProcessJob> jobs;
     for (unsigned i = 0; i < 2 * limit + 1; ++i) {
       // "+" at start, "-" at end, appended in real order (O_APPEND, one small write each). Each
-      // child waits (at most 20 s) until `limit` children have started, so the first `limit`
-      // overlap however slow the machine is; more than `limit` never can if the pool is right.
+      // child waits until `limit` children have started (giving up after 2400 rounds of at
+      // least 50 ms, past kHungS, should the pool not start them), so the first `limit` overlap
+      // however slow the machine is; more than `limit` never can if the pool is right.
       jobs.push_back(sh("job" + std::to_string(i),
                         "echo + >> " + events + "; mkdir " + dir / "markers/" + std::to_string(i) +
                             "; n=0; while [ $(ls " + dir / "markers" + " | wc -l) -lt " +
                             std::to_string(limit) +
-                            " ] && [ $n -lt 400 ]; do sleep 0.05; n=$((n+1)); done; sleep 0.1; "
+                            " ] && [ $n -lt 2400 ]; do sleep 0.05; n=$((n+1)); done; sleep 0.1; "
                             "echo - >> " +
                             events));
     }
@@ -295,12 +304,12 @@ TEST(ProcessPool, JobsLimitIsRespectedAndReached) {
 
 TEST(ProcessPool, TimeLimitTerminatesTheWholeGroup) {
   TempDir dir;
-  ProcessJob job = sh("sleeper", "sleep 30 & echo $! > " + dir / "grandchild" + "; wait");
+  ProcessJob job = sh("sleeper", kLongSleep + " & echo $! > " + dir / "grandchild" + "; wait");
   job.time_limit_s = 0.5;
   ProcessPool pool(PoolOptions{1});
   const auto start = Clock::now();
   const auto results = pool.run_all({job});
-  EXPECT_LT(std::chrono::duration<double>(Clock::now() - start).count(), 20.0);
+  EXPECT_LT(std::chrono::duration<double>(Clock::now() - start).count(), kHungS);
   EXPECT_EQ(results[0].outcome, ProcessOutcome::timed_out);
   EXPECT_EQ(results[0].signal, SIGTERM);
   EXPECT_EQ(describe(results[0]), "timed out after 0.5 s");
@@ -313,13 +322,13 @@ TEST(ProcessPool, TimeLimitTerminatesTheWholeGroup) {
 TEST(ProcessPool, TimeLimitSignalsEveryProcessOfTheJob) {
   // The shell ignores SIGTERM (set after starting `sleep`, which keeps the default), so only a
   // SIGTERM to the whole group ends `sleep`; `wait $!` then returns 143 and the shell exits with
-  // it, long before the 60 s grace period would bring SIGKILL.
-  ProcessJob job = sh("group", "sleep 30 & trap '' TERM; wait $!");
+  // it, long before the grace period (beyond kHungS) would bring SIGKILL.
+  ProcessJob job = sh("group", kLongSleep + " & trap '' TERM; wait $!");
   job.time_limit_s = 0.5;
-  ProcessPool pool(PoolOptions{1, 60});
+  ProcessPool pool(PoolOptions{1, 2 * kHungS});
   const auto start = Clock::now();
   const auto results = pool.run_all({job});
-  EXPECT_LT(std::chrono::duration<double>(Clock::now() - start).count(), 20.0);
+  EXPECT_LT(std::chrono::duration<double>(Clock::now() - start).count(), kHungS);
   EXPECT_EQ(results[0].outcome, ProcessOutcome::timed_out);
   EXPECT_EQ(results[0].exit_code, 128 + SIGTERM);
   EXPECT_EQ(results[0].signal, 0);
@@ -327,12 +336,12 @@ TEST(ProcessPool, TimeLimitSignalsEveryProcessOfTheJob) {
 }
 
 TEST(ProcessPool, TimeLimitEscalatesToSigkill) {
-  ProcessJob job = sh("stubborn", "trap '' TERM; sleep 30");
+  ProcessJob job = sh("stubborn", "trap '' TERM; " + kLongSleep);
   job.time_limit_s = 0.3;
   ProcessPool pool(PoolOptions{1, 0.5});
   const auto start = Clock::now();
   const auto results = pool.run_all({job});
-  EXPECT_LT(std::chrono::duration<double>(Clock::now() - start).count(), 20.0);
+  EXPECT_LT(std::chrono::duration<double>(Clock::now() - start).count(), kHungS);
   EXPECT_EQ(results[0].outcome, ProcessOutcome::timed_out);
   EXPECT_EQ(results[0].signal, SIGKILL);
   EXPECT_TRUE(no_children());
@@ -366,9 +375,10 @@ TEST(ProcessPool, SigintStopsEverythingAndRestoresTheHandler) {
   std::vector<ProcessJob> jobs;
   for (int i = 0; i < 2; ++i) {
     const std::string n = std::to_string(i);
-    jobs.push_back(sh("long" + n, "echo $$ > " + dir / ("pid" + n) + "; sleep 30 & echo $! > " +
-                                      dir / ("tmp" + n) + "; mv " + dir / ("tmp" + n) + " " +
-                                      dir / ("grandchild" + n) + "; wait"));
+    jobs.push_back(sh("long" + n, "echo $$ > " + dir / ("pid" + n) + "; " + kLongSleep +
+                                      " & echo $! > " + dir / ("tmp" + n) + "; mv " +
+                                      dir / ("tmp" + n) + " " + dir / ("grandchild" + n) +
+                                      "; wait"));
   }
   // Ctrl-C, once both long jobs (and their grandchildren) run. $PPID is this test process.
   jobs.push_back(sh("interrupter", "while [ ! -e " + dir / "grandchild0" + " ] || [ ! -e " +
@@ -382,7 +392,7 @@ TEST(ProcessPool, SigintStopsEverythingAndRestoresTheHandler) {
   const auto start = Clock::now();
   const auto results = pool.run_all(
       jobs, [&](const ProcessResult& r, std::size_t, std::size_t) { reported.push_back(r.id); });
-  EXPECT_LT(std::chrono::duration<double>(Clock::now() - start).count(), 20.0);
+  EXPECT_LT(std::chrono::duration<double>(Clock::now() - start).count(), kHungS);
 
   EXPECT_TRUE(pool.interrupted());
   EXPECT_EQ(pool.interrupt_signal(), SIGINT);
@@ -423,7 +433,7 @@ TEST(ProcessPool, SigtermFromAnotherThread) {
   TempDir dir;
   TestHandler handler(SIGTERM);
   std::vector<ProcessJob> jobs = {
-      sh("long", "touch " + dir / "started" + "; sleep 30"),
+      sh("long", "touch " + dir / "started" + "; " + kLongSleep),
       sh("queued", "exit 0"),
   };
   std::thread sender([&] {
@@ -444,17 +454,17 @@ TEST(ProcessPool, SigtermFromAnotherThread) {
 TEST(ProcessPool, SecondSignalKillsAtOnce) {
   TempDir dir;
   TestHandler handler(SIGINT);
-  // Both ignore SIGTERM; the grace period (60 s) would outlast the loose bound below.
+  // Both ignore SIGTERM; the grace period (twice kHungS) would outlast the bound below.
   const std::vector<ProcessJob> jobs = {
-      sh("stubborn", "trap '' TERM; touch " + dir / "started" + "; sleep 30"),
+      sh("stubborn", "trap '' TERM; touch " + dir / "started" + "; " + kLongSleep),
       sh("interrupter", "trap '' TERM; while [ ! -e " + dir / "started" +
-                            " ]; do sleep 0.05; done; kill -INT $PPID; sleep 1; kill -INT $PPID; "
-                            "sleep 30"),
+                            " ]; do sleep 0.05; done; kill -INT $PPID; sleep 1; kill -INT $PPID; " +
+                            kLongSleep),
   };
-  ProcessPool pool(PoolOptions{2, 60});
+  ProcessPool pool(PoolOptions{2, 2 * kHungS});
   const auto start = Clock::now();
   const auto results = pool.run_all(jobs);
-  EXPECT_LT(std::chrono::duration<double>(Clock::now() - start).count(), 20.0);
+  EXPECT_LT(std::chrono::duration<double>(Clock::now() - start).count(), kHungS);
   EXPECT_TRUE(pool.interrupted());
   for (const auto& r : results) {
     EXPECT_EQ(r.outcome, ProcessOutcome::cancelled) << r.id;
@@ -483,8 +493,8 @@ TEST(ProcessPool, ThrowingCallbackTerminatesAndReapsChildren) {
   TempDir dir;
   TestHandler handler(SIGINT);
   const std::vector<ProcessJob> jobs = {
-      sh("long",
-         "echo $$ > " + dir / "tmp" + "; mv " + dir / "tmp" + " " + dir / "pid" + "; sleep 30"),
+      sh("long", "echo $$ > " + dir / "tmp" + "; mv " + dir / "tmp" + " " + dir / "pid" + "; " +
+                     kLongSleep),
       sh("quick", "while [ ! -e " + dir / "pid" + " ]; do sleep 0.05; done; exit 0"),
       sh("never", "touch " + dir / "never"),
   };
@@ -493,7 +503,7 @@ TEST(ProcessPool, ThrowingCallbackTerminatesAndReapsChildren) {
   EXPECT_THROW(pool.run_all(jobs, [](const ProcessResult&, std::size_t,
                                      std::size_t) { throw std::runtime_error("callback failed"); }),
                std::runtime_error);
-  EXPECT_LT(std::chrono::duration<double>(Clock::now() - start).count(), 20.0);
+  EXPECT_LT(std::chrono::duration<double>(Clock::now() - start).count(), kHungS);
   EXPECT_TRUE(reaped(read_pid(dir / "pid")));
   EXPECT_FALSE(fs::exists(dir / "never"));
   EXPECT_TRUE(no_children());

@@ -446,9 +446,7 @@ TEST(FleetMilp, PaperInstanceAtFourLevelsIsProvenOptimalAtTheLpBounds) {
   test::PaperInstanceOptions o;
   o.levels = 4;
   const sdk::PlanningInputs in = test::paper_instance(o);
-  MilpOptions opt = options();
-  opt.time_limit_s = 300.0;
-  const MilpReport r = solve_fleet_milp_report(in, opt);
+  const MilpReport r = solve_fleet_milp_report(in, options());
   ASSERT_EQ(r.plan.status, sdk::PlanStatus::optimal) << r.plan.message;
   expect_valid(in, r.plan);
   EXPECT_TRUE(r.verification.empty());
@@ -456,6 +454,53 @@ TEST(FleetMilp, PaperInstanceAtFourLevelsIsProvenOptimalAtTheLpBounds) {
   EXPECT_GE(static_cast<double>(r.plan.fleet_size), r.fleet_lp_bound);
   EXPECT_GE(flights_of(r.plan), r.flights_lower_bound);
   EXPECT_LE(r.energy_free_bound, r.plan.fleet_size);
+}
+
+// The fractional dive's end game is bounded by a node count, not by seconds (docs/optimizer.md
+// §4): as long as the time limit is not reached, the solve takes the same path and returns the
+// same plan on any clock. Solved on the steady clock and on one that advances 10 ms at every
+// reading (the end game's old 20 s limit then came after 2 000 readings): the same plan, flight
+// by flight. With no nodes allowed, the end game stops at its root.
+TEST(FleetMilp, TheDivesEndGameIsBoundedInNodesSoThePlanDoesNotDependOnTheClock) {
+  test::PaperInstanceOptions o;
+  o.levels = 8;
+  const sdk::PlanningInputs in = test::paper_instance(o);
+  const MilpReport steady = solve_fleet_milp_report(in, options());
+  ASSERT_EQ(steady.plan.status, sdk::PlanStatus::optimal) << steady.plan.message;
+  ASSERT_GE(steady.end_game_runs, 1) << "the instance must reach the end game";
+  EXPECT_LE(steady.end_game_nodes, steady.end_game_runs * kEndGameNodes);
+
+  test::FakeClock clock;
+  clock.tick(1e-2);
+  MilpOptions slow = options();
+  slow.clock = clock.function();
+  const MilpReport ticked = solve_fleet_milp_report(in, slow);
+  ASSERT_EQ(ticked.plan.status, sdk::PlanStatus::optimal) << ticked.plan.message;
+  EXPECT_GT(clock.now(), 20.0);
+  EXPECT_EQ(ticked.end_game_runs, steady.end_game_runs);
+  EXPECT_EQ(ticked.end_game_nodes, steady.end_game_nodes);
+  EXPECT_EQ(ticked.plan.fleet_size, steady.plan.fleet_size);
+  ASSERT_EQ(ticked.plan.flights.size(), steady.plan.flights.size());
+  for (std::size_t k = 0; k < steady.plan.flights.size(); ++k) {
+    const sdk::PlannedFlight &a = steady.plan.flights[k], &b = ticked.plan.flights[k];
+    EXPECT_TRUE(a.origin == b.origin && a.destination == b.destination &&
+                a.departure_step == b.departure_step && a.soc_level == b.soc_level &&
+                a.count == b.count)
+        << "flight " << k;
+  }
+
+  MilpOptions root_only = options();
+  root_only.end_game_nodes = 0;
+  const MilpReport r = solve_fleet_milp_report(in, root_only);
+  EXPECT_GE(r.end_game_runs, 1);
+  EXPECT_EQ(r.end_game_nodes, 0);
+  if (r.plan.status == sdk::PlanStatus::optimal || r.plan.status == sdk::PlanStatus::feasible)
+    expect_valid(in, r.plan);
+  MilpOptions negative = options();
+  negative.end_game_nodes = -1;
+  const sdk::Plan refused = solve_fleet_milp(in, negative);
+  EXPECT_EQ(refused.status, sdk::PlanStatus::error);
+  EXPECT_NE(refused.message.find("end_game_nodes >= 0"), std::string::npos) << refused.message;
 }
 
 // With two vertiports the solver rounds its flights bound up to an even number: over a periodic
@@ -479,9 +524,7 @@ TEST(FleetMilp, TwoVertiportsFlyAsManyFlightsEachWay) {
   for (const sdk::PlannedFlight& f : r.plan.flights) each_way[f.origin] += f.count;
   EXPECT_EQ(each_way[0], each_way[1]);
 
-  MilpOptions plain_options = options(Formulation::plain);
-  plain_options.time_limit_s = 120.0;
-  const sdk::Plan plain = solve_fleet_milp(in, plain_options);
+  const sdk::Plan plain = solve_fleet_milp(in, options(Formulation::plain));
   ASSERT_EQ(plain.status, sdk::PlanStatus::optimal) << plain.message;
   EXPECT_EQ(plain.fleet_size, r.plan.fleet_size);
   EXPECT_EQ(flights_of(plain), flights_of(r.plan));
@@ -506,28 +549,29 @@ TEST(FleetMilp, DeficitCountWithoutRepositioningIsNotALowerBound) {
 }
 
 // The time limit on an instance whose root LP takes tens of thousands of simplex iterations. The
-// limit is measured on a clock that advances 1 ms at every reading (the solver reads it at every
+// limit is measured on a clock that advances 0.1 s at every reading (the solver reads it at every
 // iteration), so it passes about 2 000 iterations in, whatever the machine's load: the LP is
-// stopped there and the solve returns with the reason.
+// stopped there and the solve returns with the reason. CLP's own limit counts real seconds (as
+// many as the fake clock has left): 200 s, far beyond the 0.25 s the readings take at load 9.
 TEST(FleetMilp, TimeLimitOnAHardInstanceIsRespected) {
   test::PaperInstanceOptions o;
   o.levels = 16;
   const sdk::PlanningInputs in = test::paper_instance(o);
   test::FakeClock clock;
-  clock.tick(1e-3);
+  clock.tick(0.1);
   MilpOptions opt = options();
-  opt.time_limit_s = 2.0;
+  opt.time_limit_s = 200.0;
   opt.clock = clock.function();
   const MilpReport r = solve_fleet_milp_report(in, opt);
   const sdk::Plan& plan = r.plan;
   EXPECT_EQ(plan.status, sdk::PlanStatus::time_limit_no_solution) << plan.message;
-  EXPECT_NE(plan.message.find("time limit (2 s) reached while solving the root LP"),
+  EXPECT_NE(plan.message.find("time limit (200 s) reached while solving the root LP"),
             std::string::npos)
       << plan.message;
   EXPECT_GE(r.lp_stopped, 1);
   EXPECT_GE(r.lp_deadline_stops, 1);
   EXPECT_EQ(r.cbc_runs, 0);
-  EXPECT_LT(clock.now(), opt.time_limit_s + 0.1);  // the fake clock: readings, not seconds
+  EXPECT_LT(clock.now(), opt.time_limit_s + 10.0);  // the fake clock: readings, not seconds
 }
 
 TEST(FleetMilp, ChargeStepsRoundUpOnce) {

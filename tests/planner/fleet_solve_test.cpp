@@ -196,6 +196,7 @@ TEST(FleetSolve, PassedDeadlineStartsNoSolverStage) {
   test::FakeClock clock;
   clock.tick(1000.0);  // every reading after the first is past the deadline
   MilpOptions opt = options();
+  opt.time_limit_s = 60.0;
   opt.clock = clock.function();
   test::PaperInstanceOptions o;
   o.levels = 32;
@@ -215,6 +216,7 @@ TEST(FleetSolve, StagesAfterTheDeadlineDoNotStart) {
   const sdk::PlanningInputs in = shuttle(2, 1, {1800.0, 1800.0});
   test::FakeClock clock;
   MilpOptions opt = options();
+  opt.time_limit_s = 60.0;
   opt.clock = clock.function();
   {
     FleetSolve solve(in, opt);
@@ -269,16 +271,18 @@ TEST(FleetSolve, DeadlineDuringTheRootLpStopsIt) {
 
 // A three-vertiport instance whose branch and cut runs thousands of nodes. The deadline passes
 // in the tree search, 30 000 clock readings after it starts: CBC's deadline handler stops the
-// search, and nothing is claimed proven from it.
+// search, and nothing is claimed proven from it. CBC's and CLP's own limits count real seconds
+// (as many as the fake clock has left), so the fake 300 s is far beyond the 3-4 s the readings
+// take at load 9 on 2 cores: those limits never come first.
 TEST(FleetSolve, DeadlineDuringBranchAndCutStopsTheSearch) {
   const sdk::PlanningInputs in = test::random_instance(28, 3, 16, 5, true);
   test::FakeClock clock;
   MilpOptions opt = options(Formulation::plain);
-  opt.time_limit_s = 30.0;
+  opt.time_limit_s = 300.0;
   opt.clock = clock.function();
   FleetSolve solve(in, opt);
   ASSERT_TRUE(solve.validate() && solve.root_lp()) << solve.report().plan.message;
-  clock.tick(1e-3);
+  clock.tick(1e-2);
   EXPECT_TRUE(solve.branch_and_cut());
   EXPECT_FALSE(solve.proven());
   const MilpReport r = solve.finalise();

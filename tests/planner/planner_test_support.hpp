@@ -1,6 +1,6 @@
 #pragma once
-// What the planner tests share: quiet solver options with a generous limit, the number of
-// flights of a plan (plan_check's flight_count, the one the solver itself uses), and the
+// What the planner tests share: quiet solver options with a limit that is never reached, the number
+// of flights of a plan (plan_check's flight_count, the one the solver itself uses), and the
 // hand-solved shuttle instance.
 
 #include "fleet_milp.hpp"
@@ -15,7 +15,10 @@ namespace vertisim::plugins::planner {
 inline MilpOptions options(Formulation f = Formulation::strengthened) {
   MilpOptions o;
   o.formulation = f;
-  o.time_limit_s = 60.0;
+  // The largest limit the plugin accepts: a verdict must not depend on how fast the machine is
+  // (every stage budget is a share of it or a node count). Tests of the limit set their own,
+  // on a FakeClock.
+  o.time_limit_s = 1e6;
   o.log_level = 0;
   return o;
 }

@@ -75,7 +75,8 @@ void resolve_lp(OsiClpSolverInterface& solver, const Deadline& deadline, MilpRep
 }
 
 CbcOutcome run_cbc(OsiClpSolverInterface& solver, CbcLogHandler& handler, const MilpOptions& opt,
-                   const Deadline& deadline, MilpReport& rep, double increment, double cutoff) {
+                   const Deadline& deadline, MilpReport& rep, double increment, double cutoff,
+                   long max_nodes) {
   CbcOutcome r;
   const double seconds = deadline.remaining();
   if (seconds <= 0.0) {  // not started
@@ -131,6 +132,7 @@ CbcOutcome run_cbc(OsiClpSolverInterface& solver, CbcLogHandler& handler, const 
   }
   if (increment > 0.0) arg("-increment", fmt("%.12g", increment));
   if (std::isfinite(cutoff)) arg("-cutoff", fmt("%.12g", cutoff));
+  if (max_nodes >= 0) arg("-maxNodes", std::to_string(max_nodes));
   args.push_back("-solve");
   args.push_back("-quit");
   std::vector<const char*> argv;
@@ -144,6 +146,8 @@ CbcOutcome run_cbc(OsiClpSolverInterface& solver, CbcLogHandler& handler, const 
   r.time_limit = model.isSecondsLimitReached() || r.search_stops > 0 || lps_cut;
   r.proven_infeasible = model.isProvenInfeasible() && !lps_cut;
   r.finished = model.status() == 0 && !r.time_limit;
+  r.nodes = model.getNodeCount();
+  r.node_limit = model.status() == 1 && model.secondaryStatus() == 3;  // CBC: "max nodes"
   if (model.bestSolution() != nullptr && model.getObjValue() < 1e40) {
     r.has_solution = true;
     r.solution.assign(model.bestSolution(), model.bestSolution() + solver.getNumCols());

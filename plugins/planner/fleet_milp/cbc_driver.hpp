@@ -47,19 +47,22 @@ struct CbcOutcome {
   std::vector<double> solution;  // per column, when has_solution
   double objective = std::numeric_limits<double>::infinity();
   double bound = -std::numeric_limits<double>::infinity();  // CBC's best possible objective
-  long search_stops = 0;  // stop decisions of the deadline's event handler
+  long search_stops = 0;    // stop decisions of the deadline's event handler
+  long nodes = 0;           // branch-and-bound nodes CBC explored
+  bool node_limit = false;  // stopped at max_nodes
 };
 
 // Branch and cut (CbcMain1, default strategy) on the MILP loaded in `solver`, starting from its
 // current LP basis, until `deadline` (wall clock: -sec, an event handler that stops the search,
 // and the LPs' limits; not started when it has passed). `increment`: the least improvement of a
 // new solution (exact when objective values of integer solutions are spaced by more than that;
-// 0: CBC's default); `cutoff`: only solutions below it count. Options used: relative_gap,
+// 0: CBC's default); `cutoff`: only solutions below it count; `max_nodes` >= 0: stop after that
+// many nodes (a budget in work, not time; -1: none). Options used: relative_gap,
 // threads, seed, log_level. Messages go to `handler`. Counted in rep.cbc_runs, rep.cbc_stopped
 // and rep.cbc_deadline_stops.
 CbcOutcome run_cbc(OsiClpSolverInterface& solver, CbcLogHandler& handler, const MilpOptions& opt,
                    const Deadline& deadline, MilpReport& rep, double increment,
-                   double cutoff = std::numeric_limits<double>::infinity());
+                   double cutoff = std::numeric_limits<double>::infinity(), long max_nodes = -1);
 
 // Outcome of one CBC run on the arc model, as the solve driver reads it.
 struct Stage {

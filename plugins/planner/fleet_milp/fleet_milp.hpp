@@ -65,6 +65,8 @@ inline constexpr std::int64_t kMaxModelColumns = 4'000'000;
 inline constexpr std::int64_t kMaxModelNonzeros = 40'000'000;
 // The longest planning step check_inputs() accepts, in seconds (a week).
 inline constexpr double kMaxStepSeconds = 604800.0;
+// The fractional dive's end game (docs/optimizer.md §4): branch-and-bound nodes per attempt.
+inline constexpr long kEndGameNodes = 2000;
 
 struct MilpOptions {
   double time_limit_s = 60.0;   // wall clock, model building included
@@ -81,6 +83,10 @@ struct MilpOptions {
   // time limit) and lift its schedule to K levels as the first incumbent; when it meets the
   // K-level bounds the dive is not needed.
   bool coarse_first = true;
+  // Nodes per end-game attempt of the fractional dive (>= 0). A budget in work rather than in
+  // seconds: a solve that time_limit_s does not stop takes the same path, and returns the same
+  // plan, on a busy machine as on an idle one.
+  long end_game_nodes = kEndGameNodes;
   // The clock time_limit_s is measured on: seconds on a monotonic clock (any origin). Empty:
   // the steady wall clock. Tests set it to make the deadline pass at a chosen moment.
   std::function<double()> clock;
@@ -112,6 +118,9 @@ struct MilpReport {
   double flights_lp = 0.0;                  // the flights LP behind it (before rounding up)
   std::int64_t columns_fixed = 0;           // integer columns fixed to 0 by reduced-cost fixing
   int dive_rounds = 0;                      // LP re-solves of the fractional dive
+  int end_game_runs = 0;                    // the dive's end-game branch-and-cut runs
+  long end_game_nodes = 0;                  // their nodes
+  int end_game_node_stops = 0;              // of those runs, stopped at end_game_nodes
   double dive_s = 0.0;                      // time in the fractional dive
   double coarse_s = 0.0;                    // the coarse pass on K/2 levels, lift included
   int coarse_fleet = -1;                    // fleet of the lifted coarse schedule; -1: none

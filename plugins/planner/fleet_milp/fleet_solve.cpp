@@ -105,9 +105,10 @@ bool FleetSolve::validate() {
     return stop();
   }
   if (!(opt_.flight_weight >= 0.0) || !std::isfinite(opt_.flight_weight) ||
-      !(opt_.time_limit_s > 0.0)) {
+      !(opt_.time_limit_s > 0.0) || opt_.end_game_nodes < 0) {
     plan.status = sdk::PlanStatus::error;
-    plan.message = "invalid options: flight_weight must be >= 0 and time_limit > 0";
+    plan.message =
+        "invalid options: flight_weight must be >= 0, time_limit > 0 and end_game_nodes >= 0";
     return stop();
   }
   if (std::vector<std::string> why = structural_infeasibilities(in_, opt_.forbid_below_reserve);
@@ -366,8 +367,15 @@ bool FleetSolve::dive(int f, long long flights_here) {
   const Clock::time_point d0 = Clock::now();
   const double budget = std::min(remaining(), 0.3 * remaining() + 1.0);
   int rounds = 0;
-  const NeighbourhoodSearch search = [&](double seconds) {
-    CbcOutcome r = run_cbc(solver, handler_, opt_, deadline_.within(seconds), rep_, 1.0 - 1e-3);
+  const NeighbourhoodSearch search = [&](const Deadline& until) {
+    CbcOutcome r =
+        run_cbc(solver, handler_, opt_, until, rep_, 1.0 - 1e-3, kInf, opt_.end_game_nodes);
+    ++rep_.end_game_runs;
+    rep_.end_game_nodes += r.nodes;
+    if (r.node_limit) ++rep_.end_game_node_stops;
+    if (log_.enabled(sdk::LogLevel::debug))
+      log_.debug("planner: dive: end game: " + std::to_string(r.nodes) + " nodes" +
+                 (r.node_limit ? " (the node limit)" : ""));
     return r.has_solution ? std::move(r.solution) : std::vector<double>{};
   };
   std::vector<double> x =

@@ -84,7 +84,7 @@ class Dive {
       solver_.setColBounds(c, std::max(lo, changes.back().lb), std::min(hi, changes.back().ub));
     }
     const Clock::time_point s0 = Clock::now();
-    std::vector<double> found = search_(std::min(deadline_.remaining(), kEndGameSeconds));
+    std::vector<double> found = search_(deadline_);
     for (const Change& ch : changes) solver_.setColBounds(ch.col, ch.lb, ch.ub);
     if (log_.enabled(sdk::LogLevel::debug))
       log_.debug("planner: dive: neighbourhood of " + std::to_string(fractional) +

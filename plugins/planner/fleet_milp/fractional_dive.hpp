@@ -13,13 +13,14 @@
 
 namespace vertisim::plugins::planner {
 
-// The dive's end game: at most this many fractional columns, at most this long per attempt.
+// The dive's end game: at most this many fractional columns (its node budget per attempt is
+// MilpOptions::end_game_nodes).
 inline constexpr std::size_t kEndGameColumns = 600;
-inline constexpr double kEndGameSeconds = 20.0;
 
-// Branch and cut on the solver's MILP as its column bounds stand, for at most `seconds`:
-// returns the values of every column of an integer solution, or an empty vector.
-using NeighbourhoodSearch = std::function<std::vector<double>(double seconds)>;
+// Branch and cut on the solver's MILP as its column bounds stand, until `deadline` (the dive's)
+// or its node budget: returns the values of every column of an integer solution, or an empty
+// vector.
+using NeighbourhoodSearch = std::function<std::vector<double>(const Deadline& deadline)>;
 
 // From an optimal LP solution, rounds a batch of the integer columns whose values are closest to
 // an integer (lower bound raised to ceil(x) when the fraction is >= 0.5, upper bound lowered to

@@ -33,7 +33,7 @@ foreach(target IN LISTS vertisim_fuzz_targets)
   if(target STREQUAL "grib2")
     # The target counts the ecCodes handles the reader creates and deletes (grib2_fuzz.cpp).
     target_link_options(${exe} PRIVATE
-      "LINKER:--wrap=codes_handle_new_from_file,--wrap=codes_handle_delete")
+      "LINKER:--wrap=codes_handle_new_from_message,--wrap=codes_handle_delete")
   endif()
   target_include_directories(${exe} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 endforeach()

@@ -4,7 +4,7 @@
 // returns (message selection, grids, times, rotation, the assembled field).
 //
 // It also checks that the reader deletes every handle it gets, accepted input or not: the
-// executable is linked with --wrap for codes_handle_new_from_file and codes_handle_delete
+// executable is linked with --wrap for codes_handle_new_from_message and codes_handle_delete
 // (tests/fuzz/CMakeLists.txt), which count them. That is what LeakSanitizer cannot tell here,
 // because ecCodes' own leaks on malformed messages are suppressed (tests/sanitizers/lsan.supp).
 
@@ -22,13 +22,13 @@ long live_handles = 0;
 }  // namespace
 
 extern "C" {
-codes_handle* __real_codes_handle_new_from_file(codes_context* c, FILE* f, ProductKind product,
-                                                int* error);
+codes_handle* __real_codes_handle_new_from_message(codes_context* c, const void* data,
+                                                   size_t data_len);
 int __real_codes_handle_delete(codes_handle* h);
 
-codes_handle* __wrap_codes_handle_new_from_file(codes_context* c, FILE* f, ProductKind product,
-                                                int* error) {
-  codes_handle* h = __real_codes_handle_new_from_file(c, f, product, error);
+codes_handle* __wrap_codes_handle_new_from_message(codes_context* c, const void* data,
+                                                   size_t data_len) {
+  codes_handle* h = __real_codes_handle_new_from_message(c, data, data_len);
   if (h != nullptr) ++live_handles;
   return h;
 }

@@ -16,6 +16,6 @@ if(NOT TARGET vertisim_eccodes)
 endif()
 
 vertisim_add_plugin(vertisim_wind_grib2
-  SOURCES grib2_wind.cpp
+  SOURCES grib2_wind.cpp grib2_message_check.cpp
   MANIFEST manifest.cpp
   LIBRARIES vertisim_wind_field vertisim_eccodes)

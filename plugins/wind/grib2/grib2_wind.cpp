@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -13,6 +14,7 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "grib2_message_check.hpp"
 #include "vertisim/sdk/params.hpp"
 #include "vertisim/sdk/utc_time.hpp"
 #include "wind_time.hpp"
@@ -34,6 +36,9 @@ struct FileCloser {
 
 struct Message {
   std::string where;  // "<file>: message <n>"
+  // ecCodes decodes from these bytes without copying them: declared before the handle, so the
+  // handle goes first.
+  std::vector<std::uint8_t> bytes;
   Handle handle;
 
   [[noreturn]] void fail(const std::string& what) const {
@@ -100,19 +105,20 @@ windfield::WindField read_grib2_wind(const Grib2Options& opt) {
       throw std::runtime_error(path + ": not a regular file (a folder or a device?)");
     std::unique_ptr<FILE, FileCloser> file(std::fopen(path.c_str(), "rb"));
     if (!file) throw std::runtime_error(path + ": cannot open GRIB2 file");
-    int n = 0;
-    while (true) {
-      int err = 0;
-      codes_handle* raw = codes_handle_new_from_file(nullptr, file.get(), PRODUCT_GRIB, &err);
-      if (raw == nullptr) {
-        if (err != CODES_SUCCESS)
-          throw std::runtime_error(path + ": message " + std::to_string(n + 1) + ": " +
-                                   codes_get_error_message(err));
-        break;
-      }
-      ++n;
-      Message m{path + ": message " + std::to_string(n), Handle(raw)};
-      if (m.get_long_or("editionNumber", 2) != 2) continue;
+    const std::uint64_t size = std::filesystem::file_size(path, ec);
+    if (ec) throw std::runtime_error(path + ": cannot read the file's size: " + ec.message());
+    // The messages are cut out of the file and checked here (grib2_message_check.hpp): ecCodes
+    // trusts the lengths a message declares, reading the file and decoding it.
+    std::uint64_t offset = 0;
+    GribMessage bytes;
+    for (int n = 1;; ++n) {
+      const std::string where = path + ": message " + std::to_string(n);
+      if (!read_grib_message(file.get(), size, offset, bytes, where)) break;
+      if (bytes.edition != 2) continue;
+      check_grib2_message(bytes.bytes, where);
+      Message m{where, std::move(bytes.bytes), nullptr};
+      m.handle.reset(codes_handle_new_from_message(nullptr, m.bytes.data(), m.bytes.size()));
+      if (!m.handle) m.fail("ecCodes cannot decode the message");
       if (m.get_long_or("discipline", -1) != 0 || m.get_long_or("parameterCategory", -1) != 2)
         continue;
       const long number = m.get_long_or("parameterNumber", -1);

@@ -5,7 +5,9 @@
 // typeOfLevel and level match `level_type` / `level` (e.g. heightAboveGround 80 for the 80 m
 // AGL wind, isobaricInhPa 925); other messages are skipped. Each message's validity time
 // (validityDate/validityTime) is its record time; every time needs both components, on the
-// same grid in every message and file. Files may come in any order.
+// same grid in every message and file. Files may come in any order. Each edition 2 message's
+// structure is checked before ecCodes decodes it (grib2_message_check.hpp: supported templates,
+// lengths and counts that agree); edition 1 messages are skipped.
 //
 // Grid-relative winds: when a message says its u/v are relative to the grid (the
 // resolution-and-component flag, ecCodes key uvRelativeToGrid = 1), as RAP and HRRR do on their

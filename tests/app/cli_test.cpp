@@ -314,13 +314,21 @@ TEST(Cli, PlanWritesSchedulesAndARunFliesItWithZeroSpill) {
     EXPECT_EQ(summary_value(saved.output, m), summary_value(solved.output, m)) << m;
 }
 
+// The planner's wall-clock limit lifted to the largest it accepts (11.6 days), for the two long
+// plans below: with it the planner's path is the same on a busy machine as on an idle one
+// (every stage budget is a share of the limit or a node count, docs/optimizer.md), so a slow run
+// only takes longer. The scenarios' own 300 s did not hold on a loaded machine: at load 8 on
+// 2 cores the paper scenario's coarse pass used up its 40 % (120 s) without a schedule.
+const std::string kNoTimeLimit = " --set 'plugins.planner.params.time_limit=1e6 s'";
+
 // The paper's scenario on its own grid (5-min steps, 32 levels of 2.5 %, parking limits): the
-// plan is proven optimal (28 aircraft, docs/performance.md; about 45 s) and the run that flies
-// it serves every passenger with that fleet and flies every planned flight.
+// plan is proven optimal (28 aircraft, docs/performance.md) and the run that flies it serves
+// every passenger with that fleet and flies every planned flight. The plan takes 70 s of CPU
+// (50 s idle, 143 s wall at load 8.5 on 2 cores).
 TEST(Cli, ThePaperScenarioIsPlannedOptimallyAndFlownWithZeroSpill) {
   const TempFolder folder("paper-plan");
   const std::string plan_dir = (folder.path() / "plan").string();
-  const Result plan = vertisim("plan " + kDefaultScenario + " -o " + plan_dir);
+  const Result plan = vertisim("plan " + kDefaultScenario + kNoTimeLimit + " -o " + plan_dir);
   ASSERT_EQ(plan.exit_code, 0) << plan.output;
   EXPECT_NE(plan.output.find("33 levels"), std::string::npos) << plan.output;
   EXPECT_EQ(plan_fleet(plan.output), 28) << plan.output;
@@ -337,13 +345,14 @@ TEST(Cli, ThePaperScenarioIsPlannedOptimallyAndFlownWithZeroSpill) {
 
 // The shipped five-vertiport network on its own grid (15-min steps, 8 levels, charger and
 // parking limits that bind at every vertiport): the plan is proven optimal (36 aircraft, about
-// 50 s, docs/performance.md), `vertisim plan` reports it per vertiport and per pair, and the run
+// 50 s idle, docs/performance.md; the test took 177 s at load 7, the paper one beside it 205 s),
+// `vertisim plan` reports it per vertiport and per pair, and the run
 // that flies it serves every passenger on all 20 directions with that fleet.
 TEST(Cli, TheFiveVertiportNetworkIsPlannedOptimallyAndFlownWithZeroSpill) {
   const std::string scenario = std::string(VERTISIM_SOURCE_DIR) + "/scenarios/bay-area-5.yaml";
   const TempFolder folder("bay-area-5");
   const std::string plan_dir = (folder.path() / "plan").string();
-  const Result plan = vertisim("plan " + scenario + " -o " + plan_dir);
+  const Result plan = vertisim("plan " + scenario + kNoTimeLimit + " -o " + plan_dir);
   ASSERT_EQ(plan.exit_code, 0) << plan.output;
   EXPECT_EQ(plan_fleet(plan.output), 36) << plan.output;
   for (const char* line :

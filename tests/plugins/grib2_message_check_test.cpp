@@ -254,6 +254,30 @@ TEST(Grib2MessageCheck, RefusesUnsupportedTemplatesAndGrids) {
   EXPECT_THAT(refusal(m), HasSubstr("the grid's 12 x 11 points do not match its 120 data points"));
 }
 
+// ecCodes' Lambert iterator frees its coordinates twice when the inverse projection on an
+// ellipsoid does not converge (a fuzz finding); its spherical one is what NOAA's grids use.
+TEST(Grib2MessageCheck, RefusesLambertGridsOnAnEllipsoid) {
+  codes_handle* h = codes_grib_handle_new_from_samples(nullptr, "GRIB2");
+  ASSERT_NE(h, nullptr);
+  EXPECT_EQ(codes_set_long(h, "gridDefinitionTemplateNumber", 30), CODES_SUCCESS);
+  EXPECT_EQ(codes_set_long(h, "shapeOfTheEarth", 6), CODES_SUCCESS);
+  EXPECT_EQ(codes_set_long(h, "Nx", 3), CODES_SUCCESS);
+  EXPECT_EQ(codes_set_long(h, "Ny", 3), CODES_SUCCESS);
+  const std::vector<double> values(9, 4.0);
+  EXPECT_EQ(codes_set_double_array(h, "values", values.data(), values.size()), CODES_SUCCESS);
+  const void* message = nullptr;
+  std::size_t size = 0;
+  EXPECT_EQ(codes_get_message(h, &message, &size), CODES_SUCCESS);
+  Bytes m(static_cast<const std::uint8_t*>(message),
+          static_cast<const std::uint8_t*>(message) + size);
+  codes_handle_delete(h);
+  EXPECT_EQ(refusal(m), "accepted");
+  m[section(m, 3) + 14] = 5;  // WGS 84
+  EXPECT_THAT(refusal(m),
+              HasSubstr("a Lambert conformal grid on an ellipsoidal earth (shape of "
+                        "the earth 5) is not supported, a sphere (0, 1, 6, 8) expected"));
+}
+
 TEST(Grib2MessageCheck, RefusesComplexPackingWhoseGroupsDoNotHoldTheValues) {
   Bytes m = encode("grid_complex_spatial_differencing");
   const std::size_t s5 = section(m, 5);

@@ -106,6 +106,29 @@ void check_grid(std::span<const std::uint8_t> s, Grid& grid, const std::string& 
                       std::to_string(s.size()) + " bytes, the template needs " +
                       std::to_string(need));
   if (s[10] != 0) refuse(where, "a quasi-regular grid (a list of points per row) is not supported");
+  // ecCodes 2.28's Lambert and Mercator iterators free their coordinates when the inverse
+  // projection does not converge and then free them again (a double free): Lambert's on an
+  // ellipsoid only, Mercator's on a sphere too when a NaN reaches it. Those grids must be on a
+  // sphere (code table 3.2: 0, 1, 6, 8, as NOAA's are), Mercator's with a radius and latitudes
+  // the projection is defined for.
+  const int shape = s[14];
+  const bool sphere = shape == 0 || shape == 1 || shape == 6 || shape == 8;
+  if ((t == 10 || t == 30) && !sphere) {
+    refuse(where, std::string("a ") + (t == 10 ? "Mercator" : "Lambert conformal") +
+                      " grid on an ellipsoidal earth (shape of the earth " + std::to_string(shape) +
+                      ") is not supported, a sphere (0, 1, 6, 8) expected");
+  }
+  if (t == 10) {
+    const auto microdegrees = [&](std::size_t at) {  // GRIB2 signed: sign bit, magnitude
+      return static_cast<double>(big_endian(&s[at], 4) & 0x7fffffffU) * 1e-6;
+    };
+    if (shape == 1 && (big_endian(&s[16], 4) == 0 || big_endian(&s[16], 4) == 0xffffffffU))
+      refuse(where, "a Mercator grid on a sphere of radius 0 (or missing)");
+    if (microdegrees(38) >= 90.0 || microdegrees(47) >= 90.0)
+      refuse(where,
+             "a Mercator grid whose first point or true-scale latitude is not between -90 "
+             "and 90 degrees");
+  }
   grid.points = big_endian(&s[6], 4);
   const std::uint64_t ni = big_endian(&s[30], 4), nj = big_endian(&s[34], 4);
   if (ni * nj != grid.points)

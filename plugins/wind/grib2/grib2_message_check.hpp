@@ -12,8 +12,10 @@
 //     4 for further fields), each 4-byte length at least 5 and inside the message, and the
 //     lengths adding up exactly to the "7777" that ends it;
 //   - each section long enough for its template; templates: grids 3.0, 3.1, 3.10, 3.20, 3.30,
-//     3.40 (no predefined or quasi-regular grids), products 4.0, 4.1, 4.8, data representations
-//     5.0 (simple), 5.2, 5.3 (complex) and 5.40 (JPEG 2000 packing);
+//     3.40 (no predefined or quasi-regular grids; Mercator and Lambert on a sphere only, and
+//     Mercator's latitudes within (-90, 90) on a radius above 0, since ecCodes frees their
+//     coordinates twice when its inverse projection fails), products 4.0, 4.1, 4.8, data
+//     representations 5.0 (simple), 5.2, 5.3 (complex) and 5.40 (JPEG 2000 packing);
 //   - Ni x Nj equal to the number of data points, at most kMaxGrib2Points;
 //   - section 5's number of values equal to the points the bitmap marks present (all points
 //     without a bitmap), the bitmap (own, or a previous one of the message) covering the grid;

@@ -145,8 +145,7 @@ class Grib2MessageFile : public ::testing::Test {
 };
 
 TEST(Grib2MessageCheck, AcceptsWhatEcCodesWritesWithEveryPackingTheReaderTakes) {
-  for (const char* packing :
-       {"grid_simple", "grid_complex", "grid_complex_spatial_differencing", "grid_jpeg"}) {
+  for (const char* packing : {"grid_simple", "grid_complex", "grid_complex_spatial_differencing"}) {
     const Bytes m = encode(packing);
     ASSERT_FALSE(m.empty()) << packing;
     EXPECT_EQ(refusal(m), "accepted") << packing;
@@ -241,6 +240,8 @@ TEST(Grib2MessageCheck, RefusesABitmapShorterThanTheGridOrCountingOtherValues) {
 }
 
 TEST(Grib2MessageCheck, RefusesUnsupportedTemplatesAndGrids) {
+  EXPECT_THAT(refusal(encode("grid_jpeg")),
+              HasSubstr("data representation template 5.40 is not supported (5.0, 5.2, 5.3 are"));
   Bytes m = encode("grid_simple");
   put(m, section(m, 5) + 9, 2, 41);
   EXPECT_THAT(refusal(m), HasSubstr("data representation template 5.41 is not supported"));

@@ -78,10 +78,9 @@ std::uint64_t product_template_octets(std::uint64_t t) {
 }
 std::uint64_t representation_template_octets(std::uint64_t t) {
   switch (t) {
-    case 0: return 21;   // simple packing
-    case 2: return 47;   // complex packing
-    case 3: return 49;   // complex packing and spatial differencing
-    case 40: return 23;  // JPEG 2000
+    case 0: return 21;  // simple packing
+    case 2: return 47;  // complex packing
+    case 3: return 49;  // complex packing and spatial differencing
     default: return 0;
   }
 }
@@ -169,9 +168,12 @@ void check_representation(std::span<const std::uint8_t> s, const Grid& grid, Rep
   r.template_number = static_cast<int>(big_endian(&s[9], 2));
   r.section = s;
   const std::uint64_t need = representation_template_octets(r.template_number);
+  // Not 5.40, JPEG 2000: ecCodes 2.28's grib_openjpeg_decode writes past the values for a code
+  // stream declaring a larger image (4 x 16387 samples for 12 values, a fuzz finding).
   if (need == 0)
     refuse(where, "data representation template 5." + std::to_string(r.template_number) +
-                      " is not supported (5.0, 5.2, 5.3, 5.40 are)");
+                      " is not supported (5.0, 5.2, 5.3 are; repack the file with simple or "
+                      "complex packing, e.g. grib_set -r -s packingType=grid_simple)");
   if (s.size() < need)
     refuse(where, sec(5) + " (template 5." + std::to_string(r.template_number) + ") has " +
                       std::to_string(s.size()) + " bytes, the template needs " +

@@ -15,7 +15,8 @@
 //     3.40 (no predefined or quasi-regular grids; Mercator and Lambert on a sphere only, and
 //     Mercator's latitudes within (-90, 90) on a radius above 0, since ecCodes frees their
 //     coordinates twice when its inverse projection fails), products 4.0, 4.1, 4.8, data
-//     representations 5.0 (simple), 5.2, 5.3 (complex) and 5.40 (JPEG 2000 packing);
+//     representations 5.0 (simple), 5.2 and 5.3 (complex packing; not 5.40, JPEG 2000, whose
+//     decoded image ecCodes copies into the values by the size the code stream declares);
 //   - Ni x Nj equal to the number of data points, at most kMaxGrib2Points;
 //   - section 5's number of values equal to the points the bitmap marks present (all points
 //     without a bitmap), the bitmap (own, or a previous one of the message) covering the grid;

@@ -4,6 +4,7 @@
 add_library(vertisim_sdk STATIC
   src/atomic_file.cpp
   src/fleet_planner.cpp
+  src/json_text.cpp
   src/network.cpp
   src/params.cpp
   src/plugin.cpp

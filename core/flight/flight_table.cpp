@@ -13,6 +13,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include "vertisim/sdk/json_text.hpp"
+
 namespace vertisim::flight {
 namespace {
 
@@ -48,35 +50,6 @@ void put_field(std::string& out, const std::string& s) {
     out += ch;
   }
   out += '"';
-}
-
-void put_json_string(std::string& out, std::string_view s) {
-  out += '"';
-  for (char ch : s) {
-    switch (ch) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      default:
-        if (static_cast<unsigned char>(ch) < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", ch);
-          out += buf;
-        } else {
-          out += ch;
-        }
-    }
-  }
-  out += '"';
-}
-
-// JSON has no NaN or infinity: write null.
-void put_json_number(std::string& out, double v) {
-  if (!std::isfinite(v)) {
-    out += "null";
-    return;
-  }
-  put_number(out, v);
 }
 
 struct Work {
@@ -302,12 +275,12 @@ void write_phase_table_json(const FlightResult& r, std::ostream& out) {
   std::string buf = "{";
   const auto key = [&](std::string_view k) {
     if (buf.back() != '{') buf += ',';
-    put_json_string(buf, k);
+    sdk::append_json_string(buf, k);
     buf += ':';
   };
   const auto num = [&](std::string_view k, double v) {
     key(k);
-    put_json_number(buf, v);
+    sdk::append_json_number(buf, v);
   };
   num("departure_time_s", r.departure_time_s);
   num("arrival_time_s", r.arrival_time_s());
@@ -330,7 +303,7 @@ void write_phase_table_json(const FlightResult& r, std::ostream& out) {
     const PhaseResult& p = r.phases[i];
     buf += i == 0 ? "{" : ",{";
     key("phase");
-    put_json_string(buf, sdk::to_string(p.phase));
+    sdk::append_json_string(buf, sdk::to_string(p.phase));
     num("duration_s", p.duration_s);
     num("distance_m", p.distance_m);
     num("mean_tas_mps", p.mean_tas_mps);

@@ -7,6 +7,7 @@
 #include "config/content_hash.hpp"
 #include "storage/sqlite_database.hpp"
 #include "vertisim/sdk/atomic_file.hpp"
+#include "vertisim/sdk/json_text.hpp"
 
 namespace vertisim::sweep {
 namespace {
@@ -28,26 +29,9 @@ CREATE TABLE IF NOT EXISTS metrics (run_id TEXT, metric TEXT, value REAL, unit T
   PRIMARY KEY (run_id, metric));
 )";
 
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (unsigned char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += static_cast<char>(c);
-    } else if (c < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      out += buf;
-    } else {
-      out += static_cast<char>(c);
-    }
-  }
-  return out + '"';
-}
-
 std::string json_list(const std::vector<std::string>& items) {
   std::string out = "[";
-  for (std::size_t i = 0; i < items.size(); ++i) out += (i ? "," : "") + json_string(items[i]);
+  for (std::size_t i = 0; i < items.size(); ++i) out += (i ? "," : "") + sdk::json_string(items[i]);
   return out + "]";
 }
 

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "text_format.hpp"
+#include "vertisim/sdk/json_text.hpp"
 #include "vertisim/sdk/utc_time.hpp"
 
 namespace vertisim::plugins {
@@ -36,26 +37,26 @@ void JsonSink::row(std::size_t /*table*/, std::span<const sdk::Value> /*values*/
 void JsonSink::finish(const sdk::RunSummary& summary) {
   if (!file_) throw std::logic_error("output.json: finish() without begin()");
   std::string out = "{\n  \"scenario\": ";
-  text::append_json_string(out, scenario_.name);
+  sdk::append_json_string(out, scenario_.name);
   out += ",\n  \"scenario_file\": ";
-  text::append_json_string(out, scenario_.source_file);
+  sdk::append_json_string(out, scenario_.source_file);
   out += ",\n  \"seed\": ";
   text::append_number(out, scenario_.seed);
   out += ",\n  \"start_unix_s\": ";
   text::append_number(out, scenario_.start_unix_s);
   out += ",\n  \"start_utc\": ";
-  text::append_json_string(out, sdk::format_utc_time(static_cast<double>(scenario_.start_unix_s)));
+  sdk::append_json_string(out, sdk::format_utc_time(static_cast<double>(scenario_.start_unix_s)));
   out += ",\n  \"horizon_s\": ";
-  text::append_json_number(out, scenario_.horizon_s);
+  sdk::append_json_number(out, scenario_.horizon_s);
   out += ",\n  \"metrics\": [";
   for (std::size_t i = 0; i < summary.metrics.size(); ++i) {
     const sdk::Metric& m = summary.metrics[i];
     out += i == 0 ? "\n    {\"name\": " : ",\n    {\"name\": ";
-    text::append_json_string(out, m.name);
+    sdk::append_json_string(out, m.name);
     out += ", \"value\": ";
-    text::append_json_number(out, m.value);
+    sdk::append_json_number(out, m.value);
     out += ", \"unit\": ";
-    text::append_json_string(out, m.unit);
+    sdk::append_json_string(out, m.unit);
     out += '}';
   }
   out += summary.metrics.empty() ? "]\n}\n" : "\n  ]\n}\n";

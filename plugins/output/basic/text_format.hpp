@@ -1,7 +1,7 @@
 #pragma once
 // Deterministic text formatting shared by the basic sinks: numbers that read back to the same
-// double (std::to_chars, shortest form, independent of the locale), RFC 4180 CSV fields and
-// JSON strings.
+// double (std::to_chars, shortest form, independent of the locale), RFC 4180 CSV fields (JSON text:
+// vertisim/sdk/json_text.hpp).
 
 #include <cstdint>
 #include <string>
@@ -13,14 +13,9 @@ namespace vertisim::plugins::text {
 void append_number(std::string& out, double value);
 void append_number(std::string& out, std::int64_t value);
 void append_number(std::string& out, std::uint64_t value);
-// As append_number, but JSON has no NaN or infinity: those become null.
-void append_json_number(std::string& out, double value);
 
 // A CSV field: quoted, with quotes doubled, when it holds a comma, quote, CR or LF (RFC 4180).
 void append_csv_field(std::string& out, std::string_view field);
-// A JSON string literal with quotes, backslashes and control characters escaped. Other bytes,
-// UTF-8 included, are copied as they are.
-void append_json_string(std::string& out, std::string_view value);
 
 // Throws std::runtime_error unless `name` is usable as a file name in a folder: not empty, not
 // "." or "..", no '/' and no NUL. `what` names the value in the message.

@@ -210,9 +210,8 @@ def report(db):
     if problems:
         lines += [table(["mi", "cluster", "status", "message"],
                         [[f"{d:g}", c, s, m] for d, c, s, m in problems]), ""]
-    stages = db.execute("SELECT stage, seconds, detail FROM stages").fetchall()
-    lines += ["## Stage times", "", table(["stage", "seconds", "detail"],
-                                          [[s, f"{t:.2f}", d] for s, t, d in stages]), ""]
+    lines += ["The wall time of each stage is in `study-info.json` (the report holds only what the same "
+              "study reproduces byte for byte).", ""]
     lines += ["## Figures", "",
               "Drawn by `python/vertisim_figures.py` from study.sqlite into figures/ "
               "(PNG and SVG; `vertisim study FILE --figures-only` redraws them):",

@@ -10,17 +10,16 @@ add_custom_command(OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/templates.cpp"
   DEPENDS ${vertisim_plugin_templates} ${CMAKE_CURRENT_SOURCE_DIR}/embed_templates.cmake
   COMMENT "Embedding the new-plugin templates")
 
-add_library(vertisim_app STATIC commands.cpp compare_command.cpp flight_commands.cpp new_plugin_command.cpp plan_commands.cpp process_pool.cpp progress.cpp scenario_run.cpp study_command.cpp host_files.cpp sweep_command.cpp sweep_runs.cpp variant_scenario.cpp slurm_backend.cpp
+add_library(vertisim_app STATIC commands.cpp compare_command.cpp flight_commands.cpp new_plugin_command.cpp output_folder.cpp output_volume.cpp plan_commands.cpp process_pool.cpp progress.cpp scenario_run.cpp study_command.cpp host_files.cpp sweep_command.cpp sweep_runs.cpp variant_scenario.cpp slurm_backend.cpp
   "${CMAKE_CURRENT_BINARY_DIR}/templates.cpp")
-set_source_files_properties(new_plugin_command.cpp sweep_command.cpp PROPERTIES
-  COMPILE_DEFINITIONS VERTISIM_VERSION="${PROJECT_VERSION}")
 target_include_directories(vertisim_app PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(vertisim_app PUBLIC vertisim_sweep vertisim_study vertisim_config vertisim_plugin vertisim_network vertisim_planning vertisim_flight vertisim_geo vertisim_kernel
   spdlog::spdlog)
 
 # The study finds its Python modules (figures, report) in the source tree when run from the
 # build tree, and in <prefix>/share/vertisim when installed.
-target_compile_definitions(vertisim_app PRIVATE VERTISIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(vertisim_app PRIVATE VERTISIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  VERTISIM_VERSION="${PROJECT_VERSION}")
 install(FILES ${PROJECT_SOURCE_DIR}/python/vertisim_figures.py ${PROJECT_SOURCE_DIR}/python/vertisim_report.py
   DESTINATION ${CMAKE_INSTALL_DATADIR}/vertisim)
 

@@ -66,7 +66,10 @@ int run_command(const GlobalOptions& global, const ScenarioOptions& scenario_opt
     // One metric a line, name TAB value TAB unit: what `vertisim sweep` reads back.
     sdk::AtomicFile out(options.result);
     char value[32];
-    for (const sdk::Metric& m : report.summary.metrics) {
+    std::vector<sdk::Metric> metrics = report.summary.metrics;
+    // The sweep records the day's wall time too (the outputs leave it out: run-info.json).
+    metrics.push_back({"simulation.wall_s", report.simulate_wall_s, "s"});
+    for (const sdk::Metric& m : metrics) {
       std::snprintf(value, sizeof value, "%.17g", m.value);
       out.stream() << m.name << '\t' << value << '\t' << m.unit << '\n';
     }

@@ -162,7 +162,8 @@ Variant parse_variant(const std::string& text) {
 
 namespace {
 
-// One run of a variant's scenario: its metrics by name (plan.solve_s added when it had a plan),
+// One run of a variant's scenario: its metrics by name, with the wall times the outputs leave
+// out (simulation.wall_s, and plan.solve_s when it had a plan),
 // the names of the policy's own metrics() appended to `plugin_metrics` in order of first
 // appearance. Throws what the run throws.
 std::map<std::string, sdk::Metric> run_variant(const plugin::PluginCatalog& catalog,
@@ -173,6 +174,7 @@ std::map<std::string, sdk::Metric> run_variant(const plugin::PluginCatalog& cata
   const RunReport report = run_scenario(scenario, plugins, run);
   std::map<std::string, sdk::Metric> m;
   for (const sdk::Metric& metric : report.summary.metrics) m[metric.name] = metric;
+  m["simulation.wall_s"] = {"simulation.wall_s", report.simulate_wall_s, "s"};
   if (report.plan) m["plan.solve_s"] = {"plan.solve_s", report.plan->plan.solve_s, "s"};
   // The policy's metrics() are in the summary too; asked again for their names alone.
   for (const sdk::Metric& metric :

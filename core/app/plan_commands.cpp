@@ -6,10 +6,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <sstream>
 
 #include "app/commands.hpp"
+#include "app/output_folder.hpp"
 #include "app/scenario_run.hpp"
 #include "network/engine_flights.hpp"
 #include "network/flight_demand.hpp"
@@ -17,6 +19,7 @@
 #include "planning/plan_profile.hpp"
 #include "planning/planning_inputs.hpp"
 #include "vertisim/sdk/atomic_file.hpp"
+#include "vertisim/sdk/json_text.hpp"
 
 namespace vertisim::app {
 namespace {
@@ -40,31 +43,8 @@ config::Scenario load_with(const ScenarioOptions& scenario_options, const PlanOp
   return load(so);
 }
 
-std::string json_string(const std::string& text) {
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      out += buf;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
-
-// JSON has no infinity or NaN (an infeasible plan's bound): null.
-std::string json_number(double v) {
-  if (!std::isfinite(v)) return "null";
-  std::ostringstream out;
-  out.precision(17);
-  out << v;
-  return out.str();
-}
+using sdk::json_number;
+using sdk::json_string;
 
 void publish(const fs::path& file, const std::function<void(std::ostream&)>& body) {
   sdk::AtomicFile out(file);
@@ -211,13 +191,19 @@ int plan_command(const GlobalOptions& global, const ScenarioOptions& scenario_op
   const planning::PlanProfile profile = planning::plan_profile(run);
   if (solved) print_profile(profile, in, ids);
 
+  // The plan's files are published as one set (app/output_folder.hpp). A plan without a
+  // schedule has no plan.json, and the set replaces the folder's earlier plan.json, so a run
+  // that reads this folder never flies an older plan.
   const fs::path dir = options.output.empty() ? scenario.output_dir / "plan" : options.output;
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec)
-    throw std::runtime_error("cannot create output folder '" + dir.string() + "': " + ec.message());
+  OutputFolder folder(dir, "plan-info.json", "plan");
+  folder.open();
+  folder.replaces("plan.json");
+  const bool replaces_a_plan = !solved && fs::exists(dir / "plan.json");
+  const auto stage = [&](const char* name, const std::function<void(std::ostream&)>& body) {
+    publish(folder.staging() / name, body);
+  };
   auto soc = [&](int level) { return in.reserve_soc + level * in.level_soc; };
-  publish(dir / "flight_schedule.csv", [&](std::ostream& o) {
+  stage("flight_schedule.csv", [&](std::ostream& o) {
     o << "origin,destination,departure_step,departure_s,soc_level,soc,count\n";
     for (const auto& f : plan.flights) {
       o << ids[static_cast<std::size_t>(f.origin)].id << ','
@@ -226,7 +212,7 @@ int plan_command(const GlobalOptions& global, const ScenarioOptions& scenario_op
         << f.count << '\n';
     }
   });
-  publish(dir / "charge_schedule.csv", [&](std::ostream& o) {
+  stage("charge_schedule.csv", [&](std::ostream& o) {
     o << "vertiport,start_step,start_s,from_level,to_level,initial_soc,target_soc,count\n";
     for (const auto& c : plan.charges) {
       o << ids[static_cast<std::size_t>(c.vertiport)].id << ',' << c.start_step << ','
@@ -238,22 +224,31 @@ int plan_command(const GlobalOptions& global, const ScenarioOptions& scenario_op
   for (const auto& v : ids) names.push_back(v.id);
   // Only a plan that can be flown becomes a plan file (planning.plan of a run reads it).
   if (solved)
-    publish(dir / "plan.json", [&](std::ostream& o) { planning::write_plan_json(run, names, o); });
-  publish(dir / "plan_summary.json", [&](std::ostream& o) {
+    stage("plan.json", [&](std::ostream& o) { planning::write_plan_json(run, names, o); });
+  stage("plan_summary.json", [&](std::ostream& o) {
     o.precision(17);
     o << "{\n  \"scenario\": \"" << scenario.name << "\",\n  \"status\": \""
       << sdk::to_string(plan.status) << "\",\n  \"fleet_size\": " << plan.fleet_size
       << ",\n  \"objective\": " << json_number(plan.objective)
       << ",\n  \"best_bound\": " << json_number(plan.best_bound)
       << ",\n  \"relative_gap\": " << json_number(plan.relative_gap)
-      << ",\n  \"solve_s\": " << json_number(plan.solve_s) << ",\n  \"rows\": " << plan.rows
-      << ",\n  \"columns\": " << plan.columns
+      << ",\n  \"rows\": " << plan.rows << ",\n  \"columns\": " << plan.columns
       << ",\n  \"integer_columns\": " << plan.integer_columns << ",\n  \"steps\": " << in.steps
       << ",\n  \"step_s\": " << in.step_s << ",\n  \"soc_levels\": " << in.soc_levels
       << ",\n  \"message\": " << json_string(plan.message);
     if (solved) write_profile_json(o, profile, in, ids);
     o << "\n}\n";
   });
+  folder.commit(
+      {{"vertisim", json_string(VERTISIM_VERSION)},
+       {"scenario_file", json_string(fs::absolute(scenario.source_file).string())},
+       {"inputs_file", options.inputs.empty() ? std::string("null")
+                                              : json_string(fs::absolute(options.inputs).string())},
+       {"status", json_string(sdk::to_string(plan.status))},
+       {"solve_s", json_number(plan.solve_s)}});
+  if (replaces_a_plan)
+    std::printf("the earlier plan.json in %s was removed: this plan has no schedule\n",
+                dir.string().c_str());
   std::printf("schedules in %s\n", dir.string().c_str());
   return solved ? 0 : 1;
 }

@@ -9,8 +9,11 @@
 #include <cstdlib>
 #include <limits>
 #include <map>
+#include <optional>
 #include <tuple>
 
+#include "app/output_folder.hpp"
+#include "app/output_volume.hpp"
 #include "kernel/random_streams.hpp"
 #include "network/engine_flights.hpp"
 #include "network/flight_demand.hpp"
@@ -18,6 +21,7 @@
 #include "planning/planning_inputs.hpp"
 #include "plugin/guarded_models.hpp"
 #include "plugin/host_log.hpp"
+#include "vertisim/sdk/json_text.hpp"
 
 namespace vertisim::app {
 namespace fs = std::filesystem;
@@ -126,26 +130,22 @@ void check_demand(const std::vector<sdk::PassengerRequest>& passengers, const co
 }
 
 // Fans rows out to every output sink.
+// Fans rows out to every output sink; the events' times tell the volume watcher how far the
+// day has come.
 class SinkFanOut final : public network::RecordSink {
  public:
-  explicit SinkFanOut(std::vector<plugin::PluginInstance<sdk::OutputSink>>& sinks)
-      : sinks_(sinks) {}
+  SinkFanOut(std::vector<plugin::PluginInstance<sdk::OutputSink>>& sinks, OutputVolume* volume)
+      : sinks_(sinks), volume_(volume) {}
   void row(std::size_t table, std::span<const sdk::Value> values) override {
     for (auto& s : sinks_) s.call("row", [&](sdk::OutputSink& sink) { sink.row(table, values); });
+    if (volume_ && table == network::DaySimulation::kEvents && !values.empty())
+      if (const double* t = std::get_if<double>(&values[0])) volume_->at(*t);
   }
 
  private:
   std::vector<plugin::PluginInstance<sdk::OutputSink>>& sinks_;
+  OutputVolume* volume_;
 };
-
-// Removes each folder that is empty, in order (deepest first); best effort.
-void remove_empty_folders(const std::vector<fs::path>& folders) {
-  for (const auto& f : folders) {
-    std::error_code ec;
-    if (!fs::is_directory(f, ec) || !fs::is_empty(f, ec) || ec) return;
-    fs::remove(f, ec);
-  }
-}
 
 config::PluginChoice default_planner() {
   config::PluginChoice c;
@@ -382,30 +382,24 @@ RunReport run_scenario(const config::Scenario& scenario, ScenarioPlugins& plugin
   report.fleet =
       inputs.fleet.aircraft ? static_cast<int>(inputs.fleet.aircraft->size()) : scenario.fleet.size;
 
-  // The folders this run creates for its outputs, deepest first: removed again, when still
-  // empty, if the run fails (a failed run leaves no empty output folder behind).
-  std::vector<fs::path> created;
-  std::size_t begun = 0;  // sinks whose begin() was called
+  // The run's files are written into the folder's staging area and published as one set once
+  // the run and its audit succeed (app/output_folder.hpp); the folder is locked meanwhile.
+  std::optional<OutputFolder> folder;
   if (outputs) {
-    std::error_code ec;
-    for (fs::path p = report.output_dir.lexically_normal(); !p.empty() && !fs::exists(p, ec);
-         p = p.parent_path()) {
-      created.push_back(p);
-      if (p == p.parent_path()) break;
-    }
-    fs::create_directories(report.output_dir, ec);
-    if (ec || !fs::is_directory(report.output_dir)) {
-      remove_empty_folders(created);
-      throw std::runtime_error("cannot create output folder '" + report.output_dir.string() +
-                               "': " + (ec ? ec.message() : std::string("not a folder")));
-    }
+    folder.emplace(report.output_dir, "run-info.json", "run");
+    folder->open();
   }
+  std::size_t begun = 0;  // sinks whose begin() was called
 
-  SinkFanOut fan_out(plugins.outputs);
+  std::optional<OutputVolume> volume;
+  if (outputs)
+    volume.emplace(OutputVolume::of_folder(folder->staging()),
+                   scenario.horizon_s + scenario.operations.drain_s);
+  SinkFanOut fan_out(plugins.outputs, volume ? &*volume : nullptr);
   try {
     if (outputs) {
-      sdk::RunInfo run{scenario.info(), scenario.as_yaml(), report.output_dir.string(),
-                       network::DaySimulation::tables()};
+      sdk::RunInfo run{scenario.info(), scenario.as_yaml(), folder->staging().string(),
+                       network::DaySimulation::tables(), report.output_dir.string()};
       for (auto& s : plugins.outputs) {
         ++begun;
         s.call("begin", [&](sdk::OutputSink& sink) { sink.begin(run); });
@@ -430,7 +424,6 @@ RunReport run_scenario(const config::Scenario& scenario, ScenarioPlugins& plugin
     report.summary = std::move(result.summary);
     report.audit = std::move(result.audit);
     report.events = result.events;
-    report.summary.metrics.push_back({"simulation.wall_s", report.simulate_wall_s, "s"});
     if (!report.audit.passed) {
       std::string all;
       for (const auto& f : report.audit.failures) all += "\n  " + f;
@@ -449,14 +442,20 @@ RunReport run_scenario(const config::Scenario& scenario, ScenarioPlugins& plugin
         // Aborting is best effort; the original error is the one to report.
       }
     }
-    remove_empty_folders(created);
-    throw;
+    throw;  // `folder` drops its staging area: the folder keeps its previous set
   }
   if (outputs) {
-    std::error_code ec;
-    for (const auto& e : fs::directory_iterator(report.output_dir, ec))
-      report.written.push_back(e.path());
-    std::sort(report.written.begin(), report.written.end());
+    // What differs between identical runs goes into the record, not into the outputs.
+    std::vector<OutputFolder::Field> fields = {
+        {"vertisim", sdk::json_string(VERTISIM_VERSION)},
+        {"scenario_file", sdk::json_string(fs::absolute(scenario.source_file).string())},
+        {"seed", std::to_string(scenario.seed)},
+        {"simulation_wall_s", sdk::json_number(report.simulate_wall_s)}};
+    if (report.plan && !options.plan && scenario.planning.plan_dir.empty())
+      fields.emplace_back("plan_solve_s", sdk::json_number(report.plan->plan.solve_s));
+    for (const std::string& name : folder->commit(fields))
+      report.written.push_back(report.output_dir / name);
+    report.written.push_back(report.output_dir / "run-info.json");
   }
   return report;
 }

@@ -21,6 +21,7 @@
 
 #include "app/commands.hpp"
 #include "app/host_files.hpp"
+#include "app/output_folder.hpp"
 #include "app/process_pool.hpp"
 #include "app/progress.hpp"
 #include "app/scenario_run.hpp"
@@ -36,6 +37,7 @@
 #include "study/study_spec.hpp"
 #include "study/study_wind.hpp"
 #include "vertisim/sdk/atomic_file.hpp"
+#include "vertisim/sdk/json_text.hpp"
 #include "vertisim/sdk/utc_time.hpp"
 
 namespace vertisim::app {
@@ -351,7 +353,13 @@ void read_cell_result(CellPlan& cell, const std::vector<std::string>& ids) {
   cell.objective = number("objective");
   cell.best_bound = number("best_bound");
   cell.gap = number("relative_gap");
-  cell.solve_s = number("solve_s");
+  // The solve time is in the plan's record, beside the deterministic summary.
+  if (fs::exists(cell.dir / "plan-info.json")) {
+    const sdk::ParamNode info = config::load_yaml_file(cell.dir / "plan-info.json");
+    if (const sdk::ParamNode* t = info.find("solve_s");
+        t && t->type == sdk::ParamNode::Type::scalar)
+      cell.solve_s = std::strtod(t->scalar.c_str(), nullptr);
+  }
   cell.rows = p.integer("rows", 0);
   cell.columns = p.integer("columns", 0);
   cell.message = p.string("message", "");
@@ -600,6 +608,9 @@ int draw_study_figures(const fs::path& study_dir) {
   if (!fs::exists(study_dir / "study.sqlite"))
     throw std::runtime_error("no study database in '" + study_dir.string() +
                              "': run the study first");
+  // Redrawn in place, with the folder locked against a study writing it meanwhile.
+  OutputFolder folder(study_dir, "study-info.json", "study");
+  folder.open();
   run_study_modules({"vertisim_report.py", "vertisim_figures.py"}, study_dir);
   std::printf("report and figures of %s redrawn\n", study_dir.string().c_str());
   return 0;
@@ -836,8 +847,10 @@ std::vector<StudyTable> study_tables(const Study& st) {
     const auto kv = [&](std::string k, Cell v) { rows.push_back({std::move(k), std::move(v)}); };
     kv("name", s.name);
     kv("description", s.description);
-    kv("study_file", s.source_file.string());
-    kv("scenario_file", s.scenario_file.string());
+    // Paths as given, relative to the study file: the same study from another folder or
+    // machine writes the same database (the absolute paths are in study-info.json).
+    kv("study_file", s.given_file.string());
+    kv("scenario_file", s.scenario_file.lexically_relative(s.source_file.parent_path()).string());
     kv("origin", s.origin);
     kv("destination", s.destination);
     kv("origin_name", vs[static_cast<std::size_t>(s.origin_index)].name);
@@ -1024,7 +1037,7 @@ std::vector<StudyTable> study_tables(const Study& st) {
     for (const auto& c : cells)
       rows.push_back(
           {miles(c.distance_m), static_cast<std::int64_t>(c.cluster), c.status, opt_int(c.fleet),
-           opt(c.objective), opt(c.best_bound), opt(c.gap), opt(c.solve_s), c.rows, c.columns,
+           opt(c.objective), opt(c.best_bound), opt(c.gap), c.rows, c.columns,
            static_cast<std::int64_t>(c.flights), static_cast<std::int64_t>(c.charges),
            c.plan ? opt(c.charge_time_s[0]) : Cell{}, c.plan ? opt(c.charge_time_s[1]) : Cell{},
            c.message.empty() ? Cell{} : Cell{c.message}});
@@ -1036,7 +1049,6 @@ std::vector<StudyTable> study_tables(const Study& st) {
                                       {"objective", "REAL"},
                                       {"best_bound", "REAL"},
                                       {"relative_gap", "REAL"},
-                                      {"solve_s", "REAL"},
                                       {"rows", "INTEGER"},
                                       {"columns", "INTEGER"},
                                       {"flights", "INTEGER"},
@@ -1140,6 +1152,10 @@ int run_study(const GlobalOptions& global, const StudyOptions& options) {
   if (options.figures_only) return draw_study_figures(s.output_dir);
   InterruptScope interrupt_scope;
   g_interrupted.store(false);
+  // The study folder is locked for the whole study; its results are published as one set at
+  // the end (app/output_folder.hpp).
+  OutputFolder folder(s.output_dir, "study-info.json", "study");
+  folder.open();
   const auto t_start = std::chrono::steady_clock::now();
   std::vector<std::vector<Cell>> stage_rows;
   StageClock clock(stage_rows);
@@ -1153,7 +1169,6 @@ int run_study(const GlobalOptions& global, const StudyOptions& options) {
   const double usable_soc = 1.0 - st.aircraft.reserve_soc;
   const int days = s.days(), slots = s.slots_per_day();
   for (const auto& v : s.base.network.vertiports) st.ids.push_back(v.id);
-  fs::create_directories(s.output_dir);
   clock.done("setup", std::to_string(catalog.plugins().size()) + " plugins");
 
   // 1. Flight tables.
@@ -1208,21 +1223,46 @@ int run_study(const GlobalOptions& global, const StudyOptions& options) {
   const double total_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   stage_rows.push_back({std::string("total"), total_s, std::string("before writing")});
-  tables.push_back(study::table_of(
-      "stages", {{"stage", "TEXT"}, {"seconds", "REAL"}, {"detail", "TEXT"}}, stage_rows));
 
-  // 6. Outputs: the database, the CSV tables, the report, the figures.
+  // 6. Outputs: the database, the CSV tables, the report, the figures, written into the study
+  // folder's staging area and published as one set; the wall times go into study-info.json.
   check_interrupt();
-  study::write_study_database(s.output_dir / "study.sqlite", tables);
-  study::write_study_csv(s.output_dir / "csv", tables);
+  const fs::path staged = folder.staging();
+  study::write_study_database(staged / "study.sqlite", tables);
+  study::write_study_csv(staged / "csv", tables);
   clock.done("outputs", (s.output_dir / "study.sqlite").string());
   if (s.draw_figures && !options.no_figures) {
-    run_study_modules({"vertisim_report.py", "vertisim_figures.py"}, s.output_dir);
+    run_study_modules({"vertisim_report.py", "vertisim_figures.py"}, staged);
     clock.done("report and figures", (s.output_dir / "figures").string());
   } else {
-    run_study_modules({"vertisim_report.py"}, s.output_dir);
+    run_study_modules({"vertisim_report.py"}, staged);
     clock.done("report", (s.output_dir / "report.md").string());
   }
+  check_interrupt();
+  std::string stages = "[";
+  for (const auto& row : stage_rows) {
+    stages += stages.size() > 1 ? ",\n    {" : "\n    {";
+    stages += "\"stage\": " + sdk::json_string(std::get<std::string>(row[0])) +
+              ", \"seconds\": " + sdk::json_number(std::get<double>(row[1])) +
+              ", \"detail\": " + sdk::json_string(std::get<std::string>(row[2])) + "}";
+  }
+  stages += "\n  ]";
+  std::string solve_times = "[";
+  for (const auto& c : st.cells) {
+    solve_times += solve_times.size() > 1 ? ",\n    {" : "\n    {";
+    solve_times += "\"distance_mi\": " + sdk::json_number(miles(c.distance_m)) +
+                   ", \"cluster\": " + std::to_string(c.cluster) +
+                   ", \"solve_s\": " + sdk::json_number(c.solve_s) + "}";
+  }
+  solve_times += st.cells.empty() ? "]" : "\n  ]";
+  folder.commit({{"vertisim", sdk::json_string(VERTISIM_VERSION)},
+                 {"study_file", sdk::json_string(s.source_file.string())},
+                 {"scenario_file", sdk::json_string(s.scenario_file.string())},
+                 {"stages", stages},
+                 {"plan_solve_s", solve_times}});
+  for (const auto& row : stage_rows)
+    std::printf("  %-20s %9.2f s  %s\n", std::get<std::string>(row[0]).c_str(),
+                std::get<double>(row[1]), std::get<std::string>(row[2]).c_str());
   std::printf("study %s: %zu distances x %d days, %d clusters, %d of %zu plans solved; %s\n",
               s.name.c_str(), routes.size(), days, st.clusters.empty() ? 0 : st.clusters[0].k(),
               st.solved, st.cells.size(), s.output_dir.string().c_str());

@@ -467,7 +467,7 @@ Scenario parse(ParamNode document, const std::string& file_label, const fs::path
 sdk::ScenarioInfo Scenario::info() const {
   sdk::ScenarioInfo i;
   i.name = name;
-  i.source_file = source_file.string();
+  i.source_file = given_file.string();
   i.seed = seed;
   i.start_unix_s = start_unix_s;
   i.horizon_s = horizon_s;
@@ -491,6 +491,7 @@ Scenario load_scenario_labelled(const fs::path& file,
   const fs::path absolute = fs::absolute(file).lexically_normal();
   Scenario s = parse(std::move(document), file.string(), absolute.parent_path());
   s.source_file = absolute;
+  s.given_file = file;
   return s;
 }
 

@@ -150,9 +150,12 @@ struct Scenario {
   std::vector<PluginChoice> outputs;
   std::filesystem::path output_dir;   // as written (relative to the working directory)
   std::filesystem::path source_file;  // absolute; "" when parsed from text
-  sdk::ParamNode document;            // the whole tree after overrides
+  // As the user named it (relative to the working directory, or absolute): what outputs
+  // record, so that the same run from another folder writes the same bytes.
+  std::filesystem::path given_file;
+  sdk::ParamNode document;  // the whole tree after overrides
 
-  sdk::ScenarioInfo info() const;  // name, source_file, seed, start, horizon
+  sdk::ScenarioInfo info() const;  // name, given_file, seed, start, horizon
   std::string as_yaml() const;     // to_yaml(document): the scenario as run
 };
 

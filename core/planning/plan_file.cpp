@@ -136,8 +136,8 @@ void write_plan_json(const sdk::RunPlan& run, const std::vector<std::string>& id
       << "\",\n  \"message\": " << quoted(plan.message)
       << ",\n  \"fleet_size\": " << plan.fleet_size << ",\n  \"objective\": " << plan.objective
       << ",\n  \"best_bound\": " << plan.best_bound
-      << ",\n  \"relative_gap\": " << plan.relative_gap << ",\n  \"solve_s\": " << plan.solve_s
-      << ",\n  \"rows\": " << plan.rows << ",\n  \"columns\": " << plan.columns
+      << ",\n  \"relative_gap\": " << plan.relative_gap << ",\n  \"rows\": " << plan.rows
+      << ",\n  \"columns\": " << plan.columns
       << ",\n  \"integer_columns\": " << plan.integer_columns << ",\n  \"initial_idle\": ";
   write_array(out, plan.initial_idle);
   write_columns(out, "flights", plan.flights,
@@ -190,7 +190,7 @@ sdk::RunPlan read_plan_json(const std::filesystem::path& file,
   plan.objective = p.number("objective", 0.0);
   plan.best_bound = p.number("best_bound", 0.0);
   plan.relative_gap = p.number("relative_gap", 0.0);
-  plan.solve_s = p.number("solve_s", 0.0);
+  plan.solve_s = p.number("solve_s", 0.0);  // files of VertiSim++ 0.x; now in plan-info.json
   plan.rows = p.integer("rows", 0);
   plan.columns = p.integer("columns", 0);
   plan.integer_columns = p.integer("integer_columns", 0);

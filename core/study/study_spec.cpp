@@ -81,6 +81,7 @@ StudySpec load_study(const fs::path& file, const std::vector<std::string>& overr
     throw ParamError({file.string(), 1, 1}, "", "expected a study (a map of keys)");
   StudySpec s;
   s.source_file = fs::absolute(file).lexically_normal();
+  s.given_file = file;
   const Params root(document, "");
 
   s.name = root.require_string("name");

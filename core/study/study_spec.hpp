@@ -66,6 +66,7 @@ struct ValidationSpec {
 struct StudySpec {
   std::string name, description;
   std::filesystem::path source_file;    // absolute
+  std::filesystem::path given_file;     // as the user named it (what study.sqlite records)
   std::filesystem::path scenario_file;  // absolute
   // The base scenario with the study's wind block in plugins.wind, start = period start and
   // horizon 24 h: the tree every cell's scenario is made from (parse_scenario checked it).

@@ -37,6 +37,19 @@ add_executable(process_pool_test process_pool_test.cpp)
 target_link_libraries(process_pool_test PRIVATE vertisim_app GTest::gtest_main)
 gtest_discover_tests(process_pool_test TEST_PREFIX "process_pool." DISCOVERY_TIMEOUT 60)
 
+# A command's output folder published as one set: lock, stale leftovers, killed commits; the
+# volume a run writes, projected.
+add_executable(output_folder_test output_folder_test.cpp output_volume_test.cpp)
+target_link_libraries(output_folder_test PRIVATE vertisim_app GTest::gtest_main)
+gtest_discover_tests(output_folder_test TEST_PREFIX "app." DISCOVERY_TIMEOUT 60)
+add_executable(output_set_cli_test output_set_cli_test.cpp)
+target_link_libraries(output_set_cli_test PRIVATE GTest::gtest_main)
+target_compile_definitions(output_set_cli_test PRIVATE
+  VERTISIM_CLI="$<TARGET_FILE:vertisim>"
+  VERTISIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(output_set_cli_test vertisim vertisim_all_plugins)
+gtest_discover_tests(output_set_cli_test PROPERTIES ENVIRONMENT "VERTISIM_PLUGIN_PATH=")
+
 # `vertisim new-plugin`: every kind scaffolded by the installed binary, built against the
 # installed SDK, unit-tested, loaded; the dispatch one runs a shipped scenario. Builds seven small
 # projects one after another (a few minutes).

@@ -35,9 +35,9 @@ const std::string kTiny = std::string(VERTISIM_SOURCE_DIR) + "/tests/study/tiny-
 const char* const kFigures[] = {
     "demand",        "energy_clusters", "duration_clusters", "energy_by_cluster", "charging_time",
     "fleet_heatmap", "elbow",           "spill_matrix"};
-const char* const kTables[] = {"study",     "distances",  "flights",         "days",  "clusters",
-                               "centroids", "elbow",      "demand",          "plans", "validations",
-                               "cross",     "resilience", "resilient_fleet", "stages"};
+const char* const kTables[] = {"study",     "distances",  "flights",        "days",  "clusters",
+                               "centroids", "elbow",      "demand",         "plans", "validations",
+                               "cross",     "resilience", "resilient_fleet"};
 
 using Result = cli_support::CliResult;
 
@@ -84,20 +84,11 @@ class Db {
   sqlite3* db_ = nullptr;
 };
 
-// Every table but the stage times, and the plans without their solve times: what a rerun must
-// reproduce exactly.
+// Every table: what a rerun must reproduce exactly (the wall times are in study-info.json).
 std::map<std::string, std::vector<std::vector<std::string>>> results_of(const fs::path& file) {
   const Db db(file);
   std::map<std::string, std::vector<std::vector<std::string>>> out;
-  for (const char* t : kTables) {
-    if (std::string(t) == "stages") continue;
-    out[t] = std::string(t) == "plans"
-                 ? db.rows(
-                       "SELECT distance_mi, cluster, status, fleet, objective, best_bound, "
-                       "relative_gap, rows, columns, flights, charges, charge_time_origin_s, "
-                       "charge_time_destination_s, message FROM plans")
-                 : db.rows(std::string("SELECT * FROM \"") + t + "\"");
-  }
+  for (const char* t : kTables) out[t] = db.rows(std::string("SELECT * FROM \"") + t + "\"");
   return out;
 }
 
@@ -218,12 +209,24 @@ TEST_F(StudyRun, EveryPlanIsVerifiedAgainstItsOwnInputs) {
 TEST_F(StudyRun, ARerunFliesAndSolvesNothingAgainAndGivesTheSameResults) {
   ASSERT_EQ(first_.exit_code, 0) << first_.output;
   const auto before = results_of(root_ / "a" / "study.sqlite");
+  const auto bytes = [](const fs::path& f) {
+    std::ifstream in(f, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string database = bytes(root_ / "a" / "study.sqlite");
   const Result again = run_study(root_ / "a", "--no-figures --log-level info");
   ASSERT_EQ(again.exit_code, 0) << again.output;
   EXPECT_NE(again.output.find("2 of 2 distances cached, 0 to fly"), std::string::npos)
       << again.output;
   EXPECT_NE(again.output.find("0 to solve"), std::string::npos) << again.output;
   EXPECT_EQ(results_of(root_ / "a" / "study.sqlite"), before);
+  // Byte for byte: the wall times and absolute paths are in the record, not in the database.
+  EXPECT_EQ(bytes(root_ / "a" / "study.sqlite"), database);
+  const std::string info = bytes(root_ / "a" / "study-info.json");
+  EXPECT_NE(info.find("\"stage\": \"plans\""), std::string::npos) << info;
+  EXPECT_NE(info.find("\"solve_s\": "), std::string::npos) << info;
+  // --no-figures: this set has no figures, so the earlier ones went with the earlier set.
+  EXPECT_FALSE(fs::exists(root_ / "a" / "figures"));
 }
 
 TEST_F(StudyRun, AStudyInterruptedAndResumedGivesTheSameDatabase) {

@@ -88,6 +88,36 @@ int bind_text(sqlite3_stmt* stmt, int index, const std::string& text) {
 
 }  // namespace
 
+void SqliteSink::copy_earlier_runs(const std::string& from, const std::string& to) {
+  std::error_code ec;
+  if (!fs::exists(from, ec)) return;
+  fs::create_directories(fs::path(to).parent_path(), ec);
+  // SQLite's online backup: a consistent copy even while another connection writes the file.
+  sqlite3* source = nullptr;
+  sqlite3* copy = nullptr;
+  std::string error;
+  if (sqlite3_open_v2(from.c_str(), &source, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
+    error = sqlite3_errmsg(source);
+  } else if (sqlite3_open_v2(to.c_str(), &copy, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE,
+                             nullptr) != SQLITE_OK) {
+    error = sqlite3_errmsg(copy);
+  } else {
+    sqlite3_busy_timeout(source, busy_timeout_ms_);
+    sqlite3_backup* backup = sqlite3_backup_init(copy, "main", source, "main");
+    if (backup == nullptr) {
+      error = sqlite3_errmsg(copy);
+    } else {
+      const int rc = sqlite3_backup_step(backup, -1);
+      sqlite3_backup_finish(backup);
+      if (rc != SQLITE_DONE) error = sqlite3_errstr(rc);
+    }
+  }
+  sqlite3_close(copy);
+  sqlite3_close(source);
+  if (!error.empty())
+    throw std::runtime_error("output.sqlite: " + from + ": cannot read the earlier runs: " + error);
+}
+
 SqliteSink::~SqliteSink() {
   abort();
 }
@@ -113,7 +143,7 @@ void SqliteSink::configure(const sdk::PluginContext& context) {
 
 void SqliteSink::fail(const std::string& what) const {
   const std::string message = db_ != nullptr ? sqlite3_errmsg(db_) : "out of memory";
-  throw std::runtime_error("output.sqlite: " + path_ + ": " + what + ": " + message);
+  throw std::runtime_error("output.sqlite: " + shown_ + ": " + what + ": " + message);
 }
 
 void SqliteSink::exec(const std::string& sql, const char* what) {
@@ -135,25 +165,35 @@ void SqliteSink::close() {
 
 void SqliteSink::begin(const sdk::RunInfo& run) {
   abort();  // forget any earlier, unfinished run
-  path_ = fs::path(file_).is_absolute() ? file_ : (fs::path(run.output_dir) / file_).string();
+  // A database inside the output folder is part of the run's set: the run appends to a copy in
+  // its staging folder, which the host publishes with the run's other files. One outside it
+  // (an absolute path, `../study.sqlite`) is shared between folders and written in place, in
+  // the run's own transaction.
+  const fs::path file(file_);
+  const fs::path published = run.published_dir.empty() ? run.output_dir : run.published_dir;
+  const fs::path normal = file.lexically_normal();
+  const bool in_folder = file.is_relative() && !normal.empty() && *normal.begin() != "..";
+  shown_ = (file.is_absolute() ? file : published / file).lexically_normal().string();
+  path_ = in_folder ? (fs::path(run.output_dir) / normal).string() : shown_;
+  if (in_folder && path_ != shown_) copy_earlier_runs(shown_, path_);
 
   // Names SQLite would confuse with the study tables or with each other.
   std::set<std::string> names;
   for (const sdk::TableSchema& schema : run.tables) {
     const std::string name = lower(schema.name);
     if (schema.name.empty())
-      throw std::runtime_error("output.sqlite: " + path_ + ": a run table has no name");
+      throw std::runtime_error("output.sqlite: " + shown_ + ": a run table has no name");
     if (name == "runs" || name == "metrics" || name.rfind("sqlite_", 0) == 0)
-      throw std::runtime_error("output.sqlite: " + path_ + ": run table '" + schema.name +
+      throw std::runtime_error("output.sqlite: " + shown_ + ": run table '" + schema.name +
                                "' clashes with a table of the study database");
     if (!names.insert(name).second)
-      throw std::runtime_error("output.sqlite: " + path_ + ": run table '" + schema.name +
+      throw std::runtime_error("output.sqlite: " + shown_ + ": run table '" + schema.name +
                                "' appears twice (names are compared without case)");
     std::set<std::string> columns;
     for (const std::string& column : schema.columns) {
       const std::string c = lower(column);
       if (column.empty() || c == "run_id" || !columns.insert(c).second)
-        throw std::runtime_error("output.sqlite: " + path_ + ": table '" + schema.name +
+        throw std::runtime_error("output.sqlite: " + shown_ + ": table '" + schema.name +
                                  "' has an empty, duplicate or reserved column name '" + column +
                                  "' (run_id is added by the sink)");
     }
@@ -165,7 +205,7 @@ void SqliteSink::begin(const sdk::RunInfo& run) {
     const int flags = SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
     if (sqlite3_open_v2(path_.c_str(), &db_, flags, nullptr) != SQLITE_OK) fail("cannot open");
     if (sqlite3_db_readonly(db_, "main") == 1) {
-      throw std::runtime_error("output.sqlite: " + path_ + ": the file is read-only");
+      throw std::runtime_error("output.sqlite: " + shown_ + ": the file is read-only");
     }
     sqlite3_extended_result_codes(db_, 1);
     sqlite3_busy_timeout(db_, busy_timeout_ms_);

@@ -15,9 +15,13 @@
 // A NaN double is stored as NULL. Scenario seeds are at most 2^63 − 1; a larger seed would be
 // stored with the same 64 bits, i.e. as seed − 2^64.
 //
-// Atomicity and concurrency: rows are staged in a private temporary database while the run
-// goes on, so a run in progress holds no lock on the study file (other processes may finish
-// their runs meanwhile). finish() copies the run into the study file in ONE transaction
+// Atomicity and concurrency: a database inside the run's output folder belongs to the run's set
+// of files: begin() copies the earlier runs (SQLite's backup) into the staging folder the host
+// hands the sink (RunInfo::output_dir), and the host publishes the copy with the run's other
+// files. A database outside the folder is written in place. Rows are staged in a private
+// temporary database while the run goes on, so a run in progress holds no lock on the study
+// file (other processes may finish their runs meanwhile). finish() copies the run into the
+// study file in ONE transaction
 // (BEGIN IMMEDIATE … COMMIT, waiting up to busy_timeout for other writers); if any step fails
 // it rolls back and nothing of the run is in the file. abort() drops the staged rows: the file
 // is left as it was (a file created by begin() and still empty is removed again).
@@ -68,7 +72,7 @@ class SqliteSink final : public sdk::OutputSink {
   void finish(const sdk::RunSummary& summary) override;
   void abort() override;
 
-  // The database of the current (or last) run, as resolved in begin().
+  // The database file the current (or last) run writes, as resolved in begin().
   const std::string& database() const { return path_; }
 
  private:
@@ -85,11 +89,13 @@ class SqliteSink final : public sdk::OutputSink {
   void finalize_inserts();
   void close();
   void copy_table(const Table& table, long long run_id);
+  void copy_earlier_runs(const std::string& from, const std::string& to);
 
   std::string file_;
   int busy_timeout_ms_ = 30000;
 
-  std::string path_;
+  std::string path_;   // the file written: in the staging folder when inside the output folder
+  std::string shown_;  // the file as the user sees it, for messages
   sqlite3* db_ = nullptr;
   bool created_file_ = false;
   sdk::ScenarioInfo scenario_;

@@ -15,8 +15,8 @@ namespace vertisim::sdk {
 // 2: NetworkView::plan(), DispatchPolicy::needs_plan() and metrics(),
 // PlanningInputs::charge_steps(). 3: PlanningInputs::parking_pads. 4: CommandSink::wake_at()
 // returns a WakeupResult. 5: PluginEntry::parameters (declared parameters, param_spec.hpp) and
-// Params::declare().
-inline constexpr std::uint32_t kAbiVersion = 5;
+// Params::declare(). 6: RunInfo::published_dir (sinks write into a staging folder).
+inline constexpr std::uint32_t kAbiVersion = 6;
 inline constexpr const char* kManifestSymbol = "vertisim_plugin_manifest";
 
 // The families of plugins a scenario composes.

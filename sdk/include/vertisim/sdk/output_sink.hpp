@@ -1,9 +1,9 @@
 #pragma once
 // OutputSink: receives the records of a run (rows of named tables) and its summary.
 //
-// Atomicity: a sink writes into temporary files and makes them visible only in finish() (see
-// AtomicFile), so a failed run never leaves a half-written output; after abort() nothing of
-// this run remains.
+// Atomicity: a sink writes into RunInfo::output_dir, a staging folder the host publishes as a
+// whole after a successful run, and closes its files in finish() (see AtomicFile); after abort()
+// nothing of this run remains.
 
 #include <cstdint>
 #include <span>
@@ -25,8 +25,14 @@ struct TableSchema {
 struct RunInfo {
   ScenarioInfo scenario;
   std::string scenario_text;  // the scenario as run (after overrides), for provenance
-  std::string output_dir;     // exists and is writable when begin() is called
+  // Where the sink writes its files: exists and is writable when begin() is called. It is the
+  // run's staging folder; the host publishes its files in `published_dir` as one set once the
+  // run and its audit succeed, and drops them otherwise.
+  std::string output_dir;
   std::vector<TableSchema> tables;
+  // The output folder the user named, where the files appear. A sink that adds to a file of
+  // an earlier run (a database) copies it from here into output_dir first.
+  std::string published_dir;
 };
 
 struct Metric {

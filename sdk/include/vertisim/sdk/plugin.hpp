@@ -24,7 +24,7 @@ namespace vertisim::sdk {
 // Facts about the scenario every plugin may read.
 struct ScenarioInfo {
   std::string name;
-  std::string source_file;        // the YAML file, "" when built in code
+  std::string source_file;        // the YAML file as the user named it, "" when built in code
   std::uint64_t seed = 0;         // the scenario's master seed
   std::int64_t start_unix_s = 0;  // simulation time 0 as UTC seconds since 1970-01-01
   double horizon_s = 0.0;         // length of the simulated period

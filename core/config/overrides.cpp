@@ -1,6 +1,7 @@
 #include "config/overrides.hpp"
 
 #include <charconv>
+#include <cstdio>
 #include <optional>
 #include <string>
 #include <vector>
@@ -53,6 +54,14 @@ void apply_override(sdk::ParamNode& root, std::string_view assignment, std::stri
   const auto at_column = [&](std::size_t offset) {
     return SourceMark{std::string(label), 1, static_cast<int>(offset) + 1};
   };
+  // A key path that is not UTF-8 would make a tree with no YAML form (the value is checked by
+  // parse_yaml).
+  if (const std::size_t bad = first_invalid_utf8(assignment); bad != std::string_view::npos) {
+    char byte[8];
+    std::snprintf(byte, sizeof byte, "0x%02x", static_cast<unsigned char>(assignment[bad]));
+    throw ParamError(at_column(bad), "", std::string("not valid UTF-8 (byte ") + byte + ")",
+                     "the scenario's keys and values are UTF-8 text");
+  }
   const std::size_t equals = assignment.find('=');
   if (equals == std::string_view::npos) {
     throw ParamError(at_column(0), "", "expected key.path=value, found no '='", hint);

@@ -64,16 +64,6 @@ std::size_t utf8_length(std::string_view s, std::size_t i) {
   return length;
 }
 
-// The offset of the first byte of `s` that is not part of valid UTF-8, or npos.
-std::size_t invalid_utf8_at(std::string_view s) {
-  for (std::size_t i = 0; i < s.size();) {
-    const std::size_t n = utf8_length(s, i);
-    if (n == 0) return i;
-    i += n;
-  }
-  return std::string_view::npos;
-}
-
 constexpr const char* kUtf8Hint =
     "YAML text is UTF-8 (convert a file saved as Latin-1 with iconv -f latin1 -t utf-8)";
 
@@ -128,7 +118,7 @@ class TreeBuilder final : public YAML::EventHandler {
                 const std::string& value) override {
     // parse_yaml() checked the text, but yaml-cpp decodes a UTF-16 or UTF-32 text (which it
     // detects from the first bytes) to UTF-8 without checking the code points.
-    if (invalid_utf8_at(value) != std::string_view::npos) {
+    if (first_invalid_utf8(value) != std::string_view::npos) {
       throw ParamError(mark(m), stack_.empty() ? std::string() : child_path(),
                        "not valid UTF-8 (a code point outside Unicode)", kUtf8Hint);
     }
@@ -433,7 +423,7 @@ class Writer {
   // are not UTF-8 have no YAML form (an escape such as "\xe9" reads back as U+00E9, two bytes).
   static std::string text(std::string_view s, Place place, const SourceMark& mark,
                           const std::string& path, bool is_key) {
-    if (const std::size_t bad = invalid_utf8_at(s); bad != std::string_view::npos) {
+    if (const std::size_t bad = first_invalid_utf8(s); bad != std::string_view::npos) {
       throw ParamError(mark, path,
                        std::string(is_key ? "a key" : "the value") + " is not valid UTF-8 (byte " +
                            hex_byte(static_cast<unsigned char>(s[bad])) + " at offset " +
@@ -483,7 +473,7 @@ class Writer {
 
 sdk::ParamNode parse_yaml(std::string_view text, const std::string& file_label) {
   // A tree holds UTF-8 only: to_yaml() could not write other bytes back (see Writer::text).
-  if (const std::size_t bad = invalid_utf8_at(text); bad != std::string_view::npos) {
+  if (const std::size_t bad = first_invalid_utf8(text); bad != std::string_view::npos) {
     const std::size_t line_start = text.rfind('\n', bad) + 1;  // npos + 1 == 0 on line 1
     const auto line = static_cast<int>(std::count(text.begin(), text.begin() + bad, '\n')) + 1;
     throw ParamError(
@@ -565,6 +555,15 @@ std::string to_yaml(const sdk::ParamNode& node) {
   std::string text = writer.take();
   text += '\n';
   return text;
+}
+
+std::size_t first_invalid_utf8(std::string_view s) {
+  for (std::size_t i = 0; i < s.size();) {
+    const std::size_t n = utf8_length(s, i);
+    if (n == 0) return i;
+    i += n;
+  }
+  return std::string_view::npos;
 }
 
 }  // namespace vertisim::config

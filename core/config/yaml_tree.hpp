@@ -47,4 +47,7 @@ sdk::ParamNode load_yaml_file(const std::filesystem::path& file);
 // code may hold one, e.g. a --set key path) has no YAML form: a ParamError at its mark.
 std::string to_yaml(const sdk::ParamNode& node);
 
+// The offset of the first byte of `text` that is not part of valid UTF-8 (RFC 3629), or npos.
+std::size_t first_invalid_utf8(std::string_view text);
+
 }  // namespace vertisim::config

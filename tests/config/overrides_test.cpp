@@ -109,6 +109,12 @@ TEST(Overrides, CreatesMissingKeysAndNullMaps) {
 
 TEST(Overrides, Errors) {
   ParamNode root = tree();
+  // A key path that is not UTF-8 (the value is parse_yaml's to refuse): the tree would have no
+  // YAML form.
+  EXPECT_EQ(error_of([&] { apply_override(root, "fleet.si\xe9ze=3"); }),
+            "--set:1:9: not valid UTF-8 (byte 0xe9); the scenario's keys and values are UTF-8 "
+            "text");
+  EXPECT_TRUE(testing::same_tree(root, tree()));
   EXPECT_EQ(error_of([&] { apply_override(root, "fleet.size"); }),
             "--set:1:1: expected key.path=value, found no '='; in --set 'fleet.size'");
   EXPECT_EQ(error_of([&] { apply_override(root, "=3"); }),

@@ -14,7 +14,10 @@ namespace {
 
 std::string gigabytes(double bytes) {
   char text[32];
-  std::snprintf(text, sizeof text, "%.2f GB", bytes / 1e9);
+  if (bytes < 1e9)
+    std::snprintf(text, sizeof text, "%.1f MB", bytes / 1e6);
+  else
+    std::snprintf(text, sizeof text, "%.2f GB", bytes / 1e9);
   return text;
 }
 

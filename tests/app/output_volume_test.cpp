@@ -45,7 +45,7 @@ TEST(OutputVolume, ARunProjectedPastAGigabyteIsAnnouncedAndReportsItsProgress) {
   disk.written = 20'000'000;  // 20 MB at 1 % of ten years: 2 GB projected
   rows_at(v, day * 0.01);
   ASSERT_EQ(disk.lines.size(), 1u);
-  EXPECT_NE(disk.lines[0].find("the outputs will take about 2.00 GB (0.02 GB written at 1 %"),
+  EXPECT_NE(disk.lines[0].find("the outputs will take about 2.00 GB (20.0 MB written at 1 %"),
             std::string::npos)
       << disk.lines[0];
   for (int d = 1; d <= 10; ++d) {
@@ -53,7 +53,7 @@ TEST(OutputVolume, ARunProjectedPastAGigabyteIsAnnouncedAndReportsItsProgress) {
     rows_at(v, day * d / 10.0);
   }
   ASSERT_EQ(disk.lines.size(), 10u);  // the announcement, then 10 % … 90 %
-  EXPECT_NE(disk.lines[1].find("10 % of the simulated time, 0.20 GB written"), std::string::npos)
+  EXPECT_NE(disk.lines[1].find("10 % of the simulated time, 200.0 MB written"), std::string::npos)
       << disk.lines[1];
   EXPECT_NE(disk.lines[9].find("90 %"), std::string::npos) << disk.lines[9];
 }
@@ -68,8 +68,8 @@ TEST(OutputVolume, ARunThatWouldFillTheDiskIsStoppedEarly) {
     rows_at(v, 10);
     FAIL() << "not stopped";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("would fill the disk: about 1.00 GB projected (0.01 GB "
-                                         "written at 1 % of the simulated time), 0.50 GB free"),
+    EXPECT_NE(std::string(e.what()).find("would fill the disk: about 1.00 GB projected (10.0 MB "
+                                         "written at 1 % of the simulated time), 500.0 MB free"),
               std::string::npos)
         << e.what();
   }

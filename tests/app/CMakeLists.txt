@@ -1,10 +1,17 @@
-add_executable(cli_test cli_test.cpp)
-target_link_libraries(cli_test PRIVATE GTest::gtest_main)
-target_compile_definitions(cli_test PRIVATE
-  VERTISIM_CLI="$<TARGET_FILE:vertisim>"
-  VERTISIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(cli_test vertisim vertisim_all_plugins)
-gtest_discover_tests(cli_test PROPERTIES ENVIRONMENT "VERTISIM_PLUGIN_PATH=")
+# Tests of the real `vertisim` binary with the shipped plugins, run as a user would. The planner
+# runs of cli_test have no wall-clock limit of their own (their verdict must not depend on the
+# machine's load; about 200 s at load 7): the CTest timeout stops a hung one.
+function(vertisim_add_cli_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    VERTISIM_CLI="$<TARGET_FILE:vertisim>"
+    VERTISIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(${name} vertisim vertisim_all_plugins)
+  gtest_discover_tests(${name} PROPERTIES ENVIRONMENT "VERTISIM_PLUGIN_PATH=" TIMEOUT 1800)
+endfunction()
+
+vertisim_add_cli_test(cli_test cli_test.cpp)
 
 # An out-of-tree plugin built against the installed SDK with find_package(vertisim).
 add_test(NAME external_plugin_build
@@ -42,13 +49,7 @@ gtest_discover_tests(process_pool_test TEST_PREFIX "process_pool." DISCOVERY_TIM
 add_executable(output_folder_test output_folder_test.cpp output_volume_test.cpp)
 target_link_libraries(output_folder_test PRIVATE vertisim_app GTest::gtest_main)
 gtest_discover_tests(output_folder_test TEST_PREFIX "app." DISCOVERY_TIMEOUT 60)
-add_executable(output_set_cli_test output_set_cli_test.cpp)
-target_link_libraries(output_set_cli_test PRIVATE GTest::gtest_main)
-target_compile_definitions(output_set_cli_test PRIVATE
-  VERTISIM_CLI="$<TARGET_FILE:vertisim>"
-  VERTISIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(output_set_cli_test vertisim vertisim_all_plugins)
-gtest_discover_tests(output_set_cli_test PROPERTIES ENVIRONMENT "VERTISIM_PLUGIN_PATH=")
+vertisim_add_cli_test(output_set_cli_test output_set_cli_test.cpp)
 
 # `vertisim new-plugin`: every kind scaffolded by the installed binary, built against the
 # installed SDK, unit-tested, loaded; the dispatch one runs a shipped scenario. Builds seven small

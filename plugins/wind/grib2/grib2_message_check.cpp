@@ -128,6 +128,17 @@ void check_grid(std::span<const std::uint8_t> s, Grid& grid, const std::string& 
              "a Mercator grid whose first point or true-scale latitude is not between -90 "
              "and 90 degrees");
   }
+  // ecCodes' Gaussian iterator allocates 2 N latitudes in an int (a negative size aborts the
+  // process) and computes them in O(N^2): N from 1 to 8000 (the finest operational grids are
+  // below), and enough parallels for the grid's Nj.
+  if (t == 40) {
+    const std::uint64_t n = big_endian(&s[67], 4), nj = big_endian(&s[34], 4);
+    if (n == 0 || n > 8000 || 2 * n < nj)
+      refuse(where, "a Gaussian grid with N = " + std::to_string(n) +
+                        " parallels between a pole and the equator, from 1 to 8000 and at least "
+                        "half of its Nj = " +
+                        std::to_string(nj) + " expected");
+  }
   grid.points = big_endian(&s[6], 4);
   const std::uint64_t ni = big_endian(&s[30], 4), nj = big_endian(&s[34], 4);
   if (ni * nj != grid.points)

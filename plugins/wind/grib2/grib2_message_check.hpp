@@ -17,7 +17,8 @@
 //     coordinates twice when its inverse projection fails), products 4.0, 4.1, 4.8, data
 //     representations 5.0 (simple), 5.2 and 5.3 (complex packing; not 5.40, JPEG 2000, whose
 //     decoded image ecCodes copies into the values by the size the code stream declares);
-//   - Ni x Nj equal to the number of data points, at most kMaxGrib2Points;
+//   - Ni x Nj equal to the number of data points, at most kMaxGrib2Points; a Gaussian grid's N
+//     from 1 to 8000 and at least Nj / 2 (ecCodes allocates 2 N latitudes in an int);
 //   - section 5's number of values equal to the points the bitmap marks present (all points
 //     without a bitmap), the bitmap (own, or a previous one of the message) covering the grid;
 //   - section 7 holding the bits section 5 describes: number of values x bits per value for

@@ -184,6 +184,33 @@ TEST_F(SqliteSinkTest, TwoRunsAppendToOneDatabase) {
                   {"t:duration_s", "t:REAL"}}));
 }
 
+// With a staging folder (the host's output folder as a set): a database named by a plain file
+// name is copied from the published folder into the staging folder and the run appended to the
+// copy, the published file untouched; one in a subfolder or outside is written in place.
+TEST_F(SqliteSinkTest, ARunStagedByTheHostAppendsToACopyOfTheFoldersDatabase) {
+  const fs::path published = dir_ / "out";
+  const fs::path staging = published / ".staging-1";
+  fs::create_directories(staging);
+  fs::create_directories(published / "db");
+  feed(*sink(), run_info(published, 1), 2);  // the folder's earlier run
+  sdk::RunInfo run = run_info(staging, 2);
+  run.published_dir = published.string();
+  auto staged = sink();
+  feed(*staged, run, 3);
+  EXPECT_EQ(staged->database(), (staging / "study.sqlite").string());
+  EXPECT_EQ(Db(staging / "study.sqlite").scalar("SELECT count(*) FROM runs"), "i:2");
+  EXPECT_EQ(Db(staging / "study.sqlite").scalar("SELECT count(*) FROM flights"), "i:5");
+  EXPECT_EQ(Db(published / "study.sqlite").scalar("SELECT count(*) FROM runs"), "i:1");
+
+  auto in_subfolder = sink("db/runs.sqlite");
+  feed(*in_subfolder, run, 1);
+  EXPECT_EQ(in_subfolder->database(), (published / "db" / "runs.sqlite").string());
+  auto shared = sink("../shared.sqlite");
+  feed(*shared, run, 1);
+  EXPECT_EQ(shared->database(), (dir_ / "shared.sqlite").string());
+  EXPECT_FALSE(fs::exists(staging / "db"));
+}
+
 TEST_F(SqliteSinkTest, NothingIsVisibleBeforeFinishAndARunHoldsNoLock) {
   feed(*sink(), run_info(dir_, 1), 2);
   auto running = sink();

@@ -165,14 +165,15 @@ void SqliteSink::close() {
 
 void SqliteSink::begin(const sdk::RunInfo& run) {
   abort();  // forget any earlier, unfinished run
-  // A database inside the output folder is part of the run's set: the run appends to a copy in
-  // its staging folder, which the host publishes with the run's other files. One outside it
-  // (an absolute path, `../study.sqlite`) is shared between folders and written in place, in
-  // the run's own transaction.
+  // A database directly in the output folder (a plain file name) is part of the run's set: the run
+  // appends to a copy in its staging folder, which the host publishes with the run's other files.
+  // One outside it (an absolute path, `../study.sqlite`) is shared between folders and written in
+  // place, in the run's own transaction.
   const fs::path file(file_);
   const fs::path published = run.published_dir.empty() ? run.output_dir : run.published_dir;
   const fs::path normal = file.lexically_normal();
-  const bool in_folder = file.is_relative() && !normal.empty() && *normal.begin() != "..";
+  // (A file in a subfolder is written in place too: publishing it would replace the subfolder.)
+  const bool in_folder = file.is_relative() && normal == normal.filename() && normal != "..";
   shown_ = (file.is_absolute() ? file : published / file).lexically_normal().string();
   path_ = in_folder ? (fs::path(run.output_dir) / normal).string() : shown_;
   if (in_folder && path_ != shown_) copy_earlier_runs(shown_, path_);

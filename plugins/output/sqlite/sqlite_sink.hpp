@@ -15,10 +15,11 @@
 // A NaN double is stored as NULL. Scenario seeds are at most 2^63 − 1; a larger seed would be
 // stored with the same 64 bits, i.e. as seed − 2^64.
 //
-// Atomicity and concurrency: a database inside the run's output folder belongs to the run's set
-// of files: begin() copies the earlier runs (SQLite's backup) into the staging folder the host
-// hands the sink (RunInfo::output_dir), and the host publishes the copy with the run's other
-// files. A database outside the folder is written in place. Rows are staged in a private
+// Atomicity and concurrency: a database directly in the run's output folder (a plain file
+// name) belongs to the run's set of files: begin() copies the earlier runs (SQLite's backup)
+// into the staging folder the host hands the sink (RunInfo::output_dir), and the host publishes
+// the copy with the run's other files. Any other database (an absolute path, `../x.sqlite`, a
+// subfolder) is written in place. Rows are staged in a private
 // temporary database while the run goes on, so a run in progress holds no lock on the study
 // file (other processes may finish their runs meanwhile). finish() copies the run into the
 // study file in ONE transaction

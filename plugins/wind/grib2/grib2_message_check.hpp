@@ -16,7 +16,7 @@
 //     Mercator's latitudes within (-90, 90) on a radius above 0, since ecCodes frees their
 //     coordinates twice when its inverse projection fails), products 4.0, 4.1, 4.8, data
 //     representations 5.0 (simple), 5.2 and 5.3 (complex packing; not 5.40, JPEG 2000, whose
-//     decoded image ecCodes copies into the values by the size the code stream declares);
+//     decoder in ecCodes writes past the values for a code stream declaring a larger image);
 //   - Ni x Nj equal to the number of data points, at most kMaxGrib2Points; a Gaussian grid's N
 //     from 1 to 8000 and at least Nj / 2 (ecCodes allocates 2 N latitudes in an int);
 //   - section 5's number of values equal to the points the bitmap marks present (all points

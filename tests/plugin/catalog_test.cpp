@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 
@@ -380,6 +381,16 @@ TEST(Catalog, ProbingInAChildRefusesALibraryThatCrashesWhileLoading) {
 
 // A crash inside a guarded call names the plugin, its instance and the call on stderr before
 // the signal ends the process, and exit() called by a plugin becomes exit status 70.
+// Recursion the compiler can neither end nor turn into a loop: each frame keeps a buffer it
+// reads after the call.
+volatile bool g_keep_recursing = true;
+[[gnu::noinline]] int recurse_forever(int depth) {
+  volatile char frame[256];
+  frame[depth % 256] = static_cast<char>(depth);
+  if (!g_keep_recursing) return frame[0];
+  return recurse_forever(depth + 1) + frame[(depth * 7) % 256];
+}
+
 TEST(CatalogDeathTest, ACrashInAPluginCallNamesThePluginAndTheCall) {
   EXPECT_EXIT(
       {
@@ -396,6 +407,16 @@ TEST(CatalogDeathTest, ACrashInAPluginCallNamesThePluginAndTheCall) {
       },
       ::testing::KilledBySignal(SIGABRT),
       "signal 6 \\(aborted\\) in plugin dispatch.test \\(plugins.dispatch\\) during on_event");
+  // A stack overflow: the report runs on its own signal stack.
+  EXPECT_EXIT(
+      {
+        install_fatal_reports();
+        guarded_call("aircraft.test", "plugins.aircraft", "power_w",
+                     [] { std::printf("%d\n", recurse_forever(1)); });
+      },
+      ::testing::KilledBySignal(SIGSEGV),
+      "signal 11 \\(segmentation fault\\) in plugin aircraft.test \\(plugins.aircraft\\) during "
+      "power_w");
   EXPECT_EXIT(
       {
         install_fatal_reports();

@@ -250,48 +250,85 @@ pid_t start(const std::vector<std::string>& args) {
     const int null = ::open("/dev/null", O_WRONLY);
     dup2(null, 1);
     dup2(null, 2);
+    // A runner started in the background inherits SIGINT ignored, and the sweep keeps an ignored
+    // SIGINT ignored: the test's SIGINT must reach it whatever started the test.
+    struct sigaction dfl {};
+    dfl.sa_handler = SIG_DFL;
+    sigaction(SIGINT, &dfl, nullptr);
+    sigaction(SIGTERM, &dfl, nullptr);
     execv(cli.c_str(), argv.data());
     _exit(127);
   }
   return pid;
 }
 
-TEST(SweepCli, ResumingAfterKill9GivesTheDatabaseOfAnUninterruptedSweep) {
-  TempFolder folder("resume");
-  const fs::path whole = folder.path() / "whole", killed = folder.path() / "killed";
-  const fs::path file = folder.write("small.yaml", small_sweep(whole, 5));
-  const CliResult uninterrupted = vertisim("sweep " + file.string() + " --jobs 1");
-  ASSERT_EQ(uninterrupted.exit_code, 0) << uninterrupted.output;
+// small_sweep(output, 5) with the calm wind of wind.crashing, whose runs of seed 15 (the last
+// replication: positions 4, 9, 14 and 19) wait at their first wind query until `release` exists.
+// The sweep therefore stops at a known point whatever the machine's load, so a test interrupts
+// it there; with `release` present the sweep runs straight through, with the same run ids.
+std::string held_sweep(const fs::path& output, const fs::path& release) {
+  return small_sweep(output, 5) +
+         "set: {plugins.wind.plugin: wind.crashing, plugins.wind.params: {hold_on_seeds: [15], "
+         "hold_until: " +
+         release.string() + "}}\n";
+}
 
-  // The same sweep into another folder, killed with SIGKILL once a few runs are in.
-  const pid_t pid =
-      start({"sweep", file.string(), "--jobs", "1", "--set", "output=" + killed.string()});
-  ASSERT_GT(pid, 0);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  int status = 0;
-  bool exited = false;
-  while (std::chrono::steady_clock::now() < deadline) {
-    // (The database may not have its tables yet: a failing query counts as none done.)
-    const auto done =
-        fs::exists(killed / "sweep.sqlite")
-            ? query(killed / "sweep.sqlite", "SELECT count(*) FROM runs WHERE status='ok'", true)
-            : std::vector<std::string>{};
-    if (!done.empty() && std::stoi(done.front()) >= 3) break;
-    if (waitpid(pid, &status, WNOHANG) == pid) {
-      exited = true;
-      break;
+const std::string kTestPlugins = "--plugin-path " + std::string(VERTISIM_TEST_PLUGIN_DIR) + " ";
+
+int ok_runs(const fs::path& db) {
+  if (!fs::exists(db)) return 0;
+  // (The database may not have its tables yet: a failing query counts as none done.)
+  const auto done = query(db, "SELECT count(*) FROM runs WHERE status='ok'", true);
+  return done.empty() ? 0 : std::stoi(done.front());
+}
+
+// Polls until `ready()`; false, with the child `pid` reaped (its status in `status`), if it
+// ended first. The deadline only turns a hang into a failure: what `ready` waits for is a state
+// the sweep cannot leave on its own, so a slow machine cannot make the test pass or fail by timing.
+template <typename Ready>
+bool wait_for(pid_t pid, int& status, Ready ready) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(10);
+  while (!ready()) {
+    if (waitpid(pid, &status, WNOHANG) == pid) return false;
+    if (std::chrono::steady_clock::now() > deadline) {
+      ADD_FAILURE() << "the sweep did not reach the held run within 10 minutes";
+      kill(pid, SIGKILL);
+      waitpid(pid, &status, 0);
+      return false;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
-  ASSERT_FALSE(exited) << "the sweep ended before it could be killed";
+  return true;
+}
+
+TEST(SweepCli, ResumingAfterKill9GivesTheDatabaseOfAnUninterruptedSweep) {
+  TempFolder folder("resume");
+  const fs::path whole = folder.path() / "whole", killed = folder.path() / "killed";
+  const fs::path release = folder.path() / "release";
+  const fs::path file = folder.write("small.yaml", held_sweep(whole, release));
+  std::ofstream(release) << "go\n";
+  const CliResult uninterrupted = vertisim(kTestPlugins + "sweep " + file.string() + " --jobs 1");
+  ASSERT_EQ(uninterrupted.exit_code, 0) << uninterrupted.output;
+  ASSERT_FALSE(fs::exists(release.string() + ".held")) << "a released run does not wait";
+
+  // The same sweep into another folder, killed with SIGKILL while position 4 waits: the first
+  // four runs are in, the fifth in flight.
+  fs::remove(release);
+  const pid_t pid = start({"--plugin-path", VERTISIM_TEST_PLUGIN_DIR, "sweep", file.string(),
+                           "--jobs", "1", "--set", "output=" + killed.string()});
+  ASSERT_GT(pid, 0);
+  int status = 0;
+  const bool held = wait_for(pid, status, [&] { return fs::exists(release.string() + ".held"); });
+  ASSERT_TRUE(held) << "the sweep ended before it could be killed, status " << status;
   kill(pid, SIGKILL);
   waitpid(pid, &status, 0);
-  const int done_before = std::stoi(
-      query(killed / "sweep.sqlite", "SELECT count(*) FROM runs WHERE status='ok'").front());
-  EXPECT_GE(done_before, 3);
+  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << status;
+  const int done_before = ok_runs(killed / "sweep.sqlite");
+  EXPECT_EQ(done_before, 4);
 
-  const CliResult resumed =
-      vertisim("sweep " + file.string() + " --jobs 1 --set output=" + killed.string());
+  std::ofstream(release) << "go\n";
+  const CliResult resumed = vertisim(kTestPlugins + "sweep " + file.string() +
+                                     " --jobs 1 --set output=" + killed.string());
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
   // The resumed sweep ran only what was missing (the killed run's process died with the sweep).
   EXPECT_NE(resumed.output.find("20 runs: 20 ok"), std::string::npos) << resumed.output;
@@ -308,29 +345,26 @@ TEST(SweepCli, ResumingAfterKill9GivesTheDatabaseOfAnUninterruptedSweep) {
 TEST(SweepCli, CtrlCStopsTheRunsLeavesTheDatabaseConsistentAndTheNextInvocationResumes) {
   TempFolder folder("interrupt");
   const fs::path whole = folder.path() / "whole", stopped = folder.path() / "stopped";
-  const fs::path file = folder.write("small.yaml", small_sweep(whole, 5));
-  ASSERT_EQ(vertisim("sweep " + file.string() + " --jobs 2").exit_code, 0);
+  const fs::path release = folder.path() / "release";
+  const fs::path file = folder.write("small.yaml", held_sweep(whole, release));
+  std::ofstream(release) << "go\n";
+  ASSERT_EQ(vertisim(kTestPlugins + "sweep " + file.string() + " --jobs 2").exit_code, 0);
 
-  const pid_t pid =
-      start({"sweep", file.string(), "--jobs", "2", "--set", "output=" + stopped.string()});
+  // Two workers: positions 4 and 9 wait, so the sweep comes to rest with runs 0-3 and 5-8 in
+  // and no worker free; SIGINT then finds it in the middle.
+  fs::remove(release);
+  const pid_t pid = start({"--plugin-path", VERTISIM_TEST_PLUGIN_DIR, "sweep", file.string(),
+                           "--jobs", "2", "--set", "output=" + stopped.string()});
   ASSERT_GT(pid, 0);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (std::chrono::steady_clock::now() < deadline) {
-    const auto done =
-        fs::exists(stopped / "sweep.sqlite")
-            ? query(stopped / "sweep.sqlite", "SELECT count(*) FROM runs WHERE status='ok'", true)
-            : std::vector<std::string>{};
-    if (!done.empty() && std::stoi(done.front()) >= 2) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  kill(pid, SIGINT);
   int status = 0;
+  const bool held = wait_for(pid, status, [&] { return ok_runs(stopped / "sweep.sqlite") >= 8; });
+  ASSERT_TRUE(held) << "the sweep ended before it could be interrupted, status " << status;
+  kill(pid, SIGINT);
   ASSERT_EQ(waitpid(pid, &status, 0), pid);
-  ASSERT_TRUE(WIFEXITED(status));
-  const int code = WEXITSTATUS(status);
-  // 130 when it was stopped in the middle; 0 if the last run had just finished.
-  EXPECT_TRUE(code == 130 || code == 0) << code;
-  // Runs the interruption cancelled are pending, not failed: nothing half-recorded.
+  ASSERT_TRUE(WIFEXITED(status)) << status;
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  // The held runs the interruption cancelled are pending, not failed: nothing half-recorded.
+  EXPECT_EQ(ok_runs(stopped / "sweep.sqlite"), 8);
   EXPECT_EQ(
       query(stopped / "sweep.sqlite", "SELECT count(*) FROM runs WHERE status='failed'").front(),
       "0");
@@ -339,9 +373,12 @@ TEST(SweepCli, CtrlCStopsTheRunsLeavesTheDatabaseConsistentAndTheNextInvocationR
                   "metrics m WHERE m.run_id = r.run_id)")
                 .front(),
             "0");
-  const CliResult resumed =
-      vertisim("sweep " + file.string() + " --jobs 2 --set output=" + stopped.string());
+  std::ofstream(release) << "go\n";
+  const CliResult resumed = vertisim(kTestPlugins + "sweep " + file.string() +
+                                     " --jobs 2 --set output=" + stopped.string());
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_NE(resumed.output.find("20 runs: 20 ok (8 already done)"), std::string::npos)
+      << resumed.output;
   EXPECT_EQ(results_of(stopped / "sweep.sqlite"), results_of(whole / "sweep.sqlite"));
 }
 

@@ -31,7 +31,11 @@ fi
 eval "$env_line"
 
 sweep=$source_dir/scenarios/sweep-dispatch.yaml
+# The sweep file's `set` with the planner's 120 s lifted to 1e6 s: both sides then prove each
+# plan optimal, however loaded the machine, where a plan that ran out of time on one side only
+# would fly another schedule and differ.
 reduced=(--set replications=3 --set first_seed=5
+  --set 'set={planning.soc_levels: 8, plugins.planner.params.time_limit: 1e6 s}'
   --set 'grid={plugins.demand.params.passengers_per_direction_per_day: [300, 500]}')
 
 cd "$work"

@@ -23,8 +23,9 @@ cmake --build "$build" -j "$(nproc)"
 # Slurm cluster the main suite brings up):
 excluded=(
   # The two long planner runs: the paper's 32-level plan and the five-vertiport plan, solved to
-  # optimality and flown (16 s and 20 s in the main suite, 80-140 s under ASan on 2 cores, most
-  # of the whole job's time). Their time goes to CBC, which is not instrumented; the model
+  # optimality with the planner's limit lifted and flown (the plans alone take 53-70 s and 40 s
+  # of CPU in the main suite's build, 205 s and 177 s of wall time at load 7 on 2 cores; under
+  # ASan, most of the job's time). Their time goes to CBC, which is not instrumented; the model
   # building, the plan file and the flown plan are covered under the sanitizers by the planner
   # tests and by Cli.PlanWritesSchedulesAndARunFliesItWithZeroSpill.
   Cli.ThePaperScenarioIsPlannedOptimallyAndFlownWithZeroSpill

@@ -5,6 +5,9 @@
 #   scripts/fuzz.sh                  every target, FUZZ_SECONDS (default 30) each
 #   scripts/fuzz.sh units wind_csv   only these targets
 #   FUZZ_SECONDS=600 scripts/fuzz.sh scenario
+#   FUZZ_RUNS=20000 FUZZ_SEED=1 scripts/fuzz.sh
+#                                    a fixed number of inputs from a fixed random seed instead of
+#                                    a time: the same inputs on any machine, however loaded (CI)
 #
 # Targets: scenario (YAML scenario + --set overrides, core/config), units (sdk units and UTC
 # times), wind_csv (wind.gridded's CSV), demand_csv (demand.csv's file), planning_inputs
@@ -18,6 +21,16 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${FUZZ_BUILD_DIR:-$root/build-fuzz}"
 seconds="${FUZZ_SECONDS:-30}"
+runs_limit="${FUZZ_RUNS:-}"
+seed="${FUZZ_SEED:-}"
+if [ -n "$runs_limit" ]; then
+  budget=(-runs="$runs_limit" -seed="${seed:-1}")
+  budget_text="$runs_limit inputs from seed ${seed:-1}"
+else
+  budget=(-max_total_time="$seconds")
+  [ -z "$seed" ] || budget+=(-seed="$seed")
+  budget_text="${seconds} s"
+fi
 all_targets=(scenario units wind_csv demand_csv planning_inputs plan_json grib2)
 targets=("$@")
 ((${#targets[@]})) || targets=("${all_targets[@]}")
@@ -40,9 +53,9 @@ for target in "${targets[@]}"; do
   artifacts="$build/artifacts/$target"
   mkdir -p "$corpus" "$artifacts"
   log="$build/fuzz-$target.log"
-  echo "fuzz: $target for ${seconds} s"
+  echo "fuzz: $target for $budget_text"
   rc=0
-  "$exe" "$corpus" "$root/tests/fuzz/$target" -max_total_time="$seconds" -timeout=10 \
+  "$exe" "$corpus" "$root/tests/fuzz/$target" "${budget[@]}" -timeout=10 \
     -rss_limit_mb=2560 -print_final_stats=1 -artifact_prefix="$artifacts/" >"$log" 2>&1 || rc=$?
   runs="$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)"
   if ((rc == 0)); then

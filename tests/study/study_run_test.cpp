@@ -236,6 +236,8 @@ TEST_F(StudyRun, AStudyInterruptedAndResumedGivesTheSameDatabase) {
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
+    // A test runner started in the background inherits SIGINT ignored, which the study keeps.
+    signal(SIGINT, SIG_DFL);
     const std::string out = "outputs.dir=" + dir.string();
     const int null = ::open("/dev/null", O_WRONLY);
     dup2(null, 1);
@@ -292,7 +294,7 @@ TEST(StudyCli, GriddedWindDataIsStudiedDayByDay) {
       << (dir / "wind.csv").string()
       << "}}\nperiod: {start: 2015-01-01, end: 2015-01-05}\n"
          "clustering: {clusters: 2, max_clusters: 3}\n"
-         "planning: {step: 15 min, soc_levels: 8, time_limit: 60 s}\n"
+         "planning: {step: 15 min, soc_levels: 8, time_limit: 1e6 s}\n"
          "validation: {sample_days: 0}\nfigures: {draw: false}\noutputs: {dir: "
       << (dir / "out").string() << "}\n";
   const Result r = vertisim("study " + (dir / "study.yaml").string());

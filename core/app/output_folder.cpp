@@ -172,7 +172,8 @@ void OutputFolder::lock() {
       break;
     }
     // Ours only if the file is still the folder's lock file: its holder unlinks it on release.
-    struct stat held {}, named {};
+    struct stat held {
+    }, named{};
     if (::fstat(lock_fd_, &held) == 0 && ::stat(file.c_str(), &named) == 0 &&
         held.st_dev == named.st_dev && held.st_ino == named.st_ino) {
       // Who holds the lock, for the message of a process that finds it taken.

@@ -159,6 +159,14 @@ int plan_command(const GlobalOptions& global, const ScenarioOptions& scenario_op
   const plugin::PluginCatalog catalog =
       open_catalog(HostOptions{global.plugin_paths, true}, &scenario);
   ScenarioPlugins plugins = load_plugins(catalog, scenario, /*with_planner=*/true);
+  // The plan's files are published as one set (app/output_folder.hpp); the folder is locked
+  // before the solve, so a second `plan` into it fails at once rather than after its solve.
+  // A plan without a schedule has no plan.json, and the set replaces the folder's earlier
+  // plan.json, so a run that reads this folder never flies an older plan.
+  const fs::path dir = options.output.empty() ? scenario.output_dir / "plan" : options.output;
+  OutputFolder folder(dir, "plan-info.json", "plan");
+  folder.open();
+  folder.replaces("plan.json");
   sdk::RunPlan run;
   if (!options.inputs.empty()) {
     run.inputs = planning::read_planning_inputs_json(options.inputs);
@@ -191,13 +199,6 @@ int plan_command(const GlobalOptions& global, const ScenarioOptions& scenario_op
   const planning::PlanProfile profile = planning::plan_profile(run);
   if (solved) print_profile(profile, in, ids);
 
-  // The plan's files are published as one set (app/output_folder.hpp). A plan without a
-  // schedule has no plan.json, and the set replaces the folder's earlier plan.json, so a run
-  // that reads this folder never flies an older plan.
-  const fs::path dir = options.output.empty() ? scenario.output_dir / "plan" : options.output;
-  OutputFolder folder(dir, "plan-info.json", "plan");
-  folder.open();
-  folder.replaces("plan.json");
   const bool replaces_a_plan = !solved && fs::exists(dir / "plan.json");
   const auto stage = [&](const char* name, const std::function<void(std::ostream&)>& body) {
     publish(folder.staging() / name, body);
@@ -227,7 +228,7 @@ int plan_command(const GlobalOptions& global, const ScenarioOptions& scenario_op
     stage("plan.json", [&](std::ostream& o) { planning::write_plan_json(run, names, o); });
   stage("plan_summary.json", [&](std::ostream& o) {
     o.precision(17);
-    o << "{\n  \"scenario\": \"" << scenario.name << "\",\n  \"status\": \""
+    o << "{\n  \"scenario\": " << json_string(scenario.name) << ",\n  \"status\": \""
       << sdk::to_string(plan.status) << "\",\n  \"fleet_size\": " << plan.fleet_size
       << ",\n  \"objective\": " << json_number(plan.objective)
       << ",\n  \"best_bound\": " << json_number(plan.best_bound)

@@ -129,7 +129,6 @@ void check_demand(const std::vector<sdk::PassengerRequest>& passengers, const co
   }
 }
 
-// Fans rows out to every output sink.
 // Fans rows out to every output sink; the events' times tell the volume watcher how far the
 // day has come.
 class SinkFanOut final : public network::RecordSink {

@@ -28,8 +28,8 @@ std::string quoted(const fs::path& p) {
   return "'" + p.string() + "'";
 }
 
-// A temporary of sdk::AtomicFile (`<name>.tmp-<digits>`) or of a SQLite file (`-journal`,
-// `-wal` next to a staged database are inside the staging folder and go with it).
+// A temporary sdk::AtomicFile leaves when its process is killed: `<name>.tmp-<digits>`. (A staged
+// database's `-journal` and `-wal` files are inside the staging folder and go with it.)
 bool is_temporary(const std::string& name) {
   const std::size_t at = name.rfind(".tmp-");
   if (at == std::string::npos || at + 5 == name.size()) return false;
@@ -317,6 +317,7 @@ std::vector<std::string> OutputFolder::commit(const std::vector<Field>& fields) 
   }
   committed_ = true;  // from here on the journal, not discard(), decides the folder's state
   step("journal");
+  // Carried out from the file, as recover() would: one path for a commit and its recovery.
   apply_journal(folder_, config::parse_yaml(read_text(folder_ / kJournalFile), kJournalFile),
                 [this](const std::string& s) { step(s); });
   return files;

@@ -84,6 +84,28 @@ bool Resource::withdraw(RequestId id) {
   return true;
 }
 
+bool Resource::reprioritize(RequestId id, std::int32_t priority) {
+  const auto begin = queue_.begin() + static_cast<std::ptrdiff_t>(head_);
+  const auto it = std::find_if(begin, queue_.end(), [id](const Waiter& w) { return w.id == id; });
+  if (it == queue_.end()) return false;
+  Waiter moved = std::move(*it);
+  moved.priority = priority;
+  queue_.erase(it);
+  if (discipline_ == QueueDiscipline::fifo) {
+    // Order is arrival order: put it back where it was.
+    const auto at = std::lower_bound(
+        queue_.begin() + static_cast<std::ptrdiff_t>(head_), queue_.end(), moved.id.value,
+        [](const Waiter& w, std::uint64_t v) { return w.id.value < v; });
+    queue_.insert(at, std::move(moved));
+    return true;
+  }
+  const auto at =
+      std::upper_bound(queue_.begin() + static_cast<std::ptrdiff_t>(head_), queue_.end(), priority,
+                       [](std::int32_t p, const Waiter& w) { return p < w.priority; });
+  queue_.insert(at, std::move(moved));
+  return true;
+}
+
 double Resource::utilization(Tick now) const {
   if (now < last_change_) {
     throw std::invalid_argument("Resource '" + name_ + "': utilization(" + std::to_string(now) +

@@ -72,30 +72,40 @@ class Resource {
   /// is unknown.
   bool withdraw(RequestId id);
 
+  /// Moves a still-waiting request to `priority` (QueueDiscipline::priority: behind every waiter
+  /// with a priority value <= the new one; its wait still counts from its request). Returns false
+  /// if the request is not waiting (granted, withdrawn or unknown). Under FIFO only the stored
+  /// priority changes.
+  bool reprioritize(RequestId id, std::int32_t priority);
+
   /// Awaitable returned by acquire().
   class AcquireAwaiter {
    public:
     bool await_ready() const noexcept { return false; }
     // noexcept: see Simulator::DelayAwaiter.
     void await_suspend(std::coroutine_handle<> handle) const noexcept {
-      resource_->request(CoroutineResumer(handle), priority_);
+      const RequestId id = resource_->request(CoroutineResumer(handle), priority_);
+      if (id_) *id_ = id;
     }
     void await_resume() const noexcept {}
 
    private:
     friend class Resource;
-    AcquireAwaiter(Resource* resource, std::int32_t priority) noexcept
-        : resource_(resource), priority_(priority) {}
+    AcquireAwaiter(Resource* resource, std::int32_t priority, RequestId* id) noexcept
+        : resource_(resource), priority_(priority), id_(id) {}
     Resource* resource_;
     std::int32_t priority_;
+    RequestId* id_;
   };
 
   /// For coroutine processes (kernel/process.hpp): `co_await resource.acquire()` requests a unit
   /// and resumes the process in the grant event, holding the unit; call release() when done.
   /// While queued the process is owned by this resource and is destroyed with it; once granted
   /// it is owned by the grant event (Simulator::clear() destroys it, and the unit stays held).
-  AcquireAwaiter acquire(std::int32_t priority = 0) noexcept {
-    return AcquireAwaiter(this, priority);
+  /// With `id`: the request's handle is stored there when the process suspends (for withdraw()
+  /// and reprioritize(); withdrawing it destroys the waiting process).
+  AcquireAwaiter acquire(std::int32_t priority = 0, RequestId* id = nullptr) noexcept {
+    return AcquireAwaiter(this, priority, id);
   }
 
   int capacity() const noexcept { return capacity_; }

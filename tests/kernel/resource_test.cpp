@@ -147,6 +147,48 @@ TEST(KernelResource, WithdrawLeavesTheQueueBeforeBeingGranted) {
   EXPECT_EQ(pad.in_use(), 0);
 }
 
+// A waiting request moved to a smaller priority value is served before the earlier ones it now
+// outranks (FIFO among equals); a granted or unknown request cannot be moved.
+TEST(KernelResource, ReprioritizeMovesAWaitingRequestAheadAndKeepsItsWait) {
+  Simulator sim;
+  Resource pad(sim, "pad", 1, QueueDiscipline::priority);
+  std::vector<std::string> order;
+  const RequestId a = pad.request([&] { order.push_back("a"); }, 1);
+  const RequestId b = pad.request([&] { order.push_back("b"); }, 1);
+  const RequestId c = pad.request([&] { order.push_back("c"); }, 1);
+  const RequestId d = pad.request([&] { order.push_back("d"); }, 0);
+  sim.run();
+  EXPECT_TRUE(pad.reprioritize(c, 0));   // behind d (equal priority, earlier), ahead of b
+  EXPECT_FALSE(pad.reprioritize(a, 0));  // granted
+  EXPECT_FALSE(pad.reprioritize(RequestId{}, 0));
+  for (int k = 0; k < 3; ++k) {
+    pad.release();
+    sim.run();
+  }
+  EXPECT_EQ(order, (std::vector<std::string>{"a", "d", "c", "b"}));
+  EXPECT_FALSE(pad.reprioritize(b, 0));  // granted by now
+  pad.release();
+  (void)d;
+}
+
+// Under FIFO reprioritize only stores the priority: the order stays the order of requests.
+TEST(KernelResource, ReprioritizeUnderFifoKeepsTheRequestOrder) {
+  Simulator sim;
+  Resource pad(sim, "pad", 1);
+  std::vector<std::string> order;
+  pad.request([&] { order.push_back("a"); });
+  pad.request([&] { order.push_back("b"); });
+  const RequestId c = pad.request([&] { order.push_back("c"); });
+  EXPECT_TRUE(pad.reprioritize(c, -5));
+  sim.run();
+  for (int k = 0; k < 2; ++k) {
+    pad.release();
+    sim.run();
+  }
+  EXPECT_EQ(order, (std::vector<std::string>{"a", "b", "c"}));
+  pad.release();
+}
+
 TEST(KernelResource, ReleaseWithoutHoldThrows) {
   Simulator sim;
   Resource pad(sim, "pad-7", 2);

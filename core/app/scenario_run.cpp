@@ -354,6 +354,10 @@ RunReport run_scenario(const config::Scenario& scenario, ScenarioPlugins& plugin
   inputs.operations.deboarding_s = scenario.operations.deboarding_s;
   inputs.operations.drain_s = scenario.operations.drain_s;
   inputs.operations.arrivals_first = scenario.operations.arrivals_first;
+  inputs.operations.ground_delay = scenario.operations.ground_delay;
+  inputs.operations.max_ground_delay_s = scenario.operations.max_ground_delay_s;
+  inputs.operations.min_energy_margin = scenario.operations.min_energy_margin;
+  inputs.operations.diversion_margin = scenario.operations.diversion_margin;
   apply_layouts(scenario, inputs);
   inputs.airspace.enabled = scenario.airspace.separation;
   inputs.airspace.capacity = scenario.airspace.waypoint_capacity;
@@ -376,7 +380,13 @@ RunReport run_scenario(const config::Scenario& scenario, ScenarioPlugins& plugin
     spdlog::info("fleet of {} aircraft from the plan (scenario fleet.size {} not used)",
                  inputs.fleet.aircraft->size(), scenario.fleet.size);
     inputs.plan = plan;
+    inputs.replay = scenario.planning.replay;
     report.plan = plan;
+  } else if (scenario.planning.replay) {
+    throw sdk::ParamError(scenario.planning.replay_mark, "planning.replay",
+                          "a replay flies a fleet plan, but dispatch '" + plugins.dispatch.name() +
+                              "' does not fly one",
+                          "use a plan-driven dispatch, e.g. dispatch.optimized");
   }
   report.fleet =
       inputs.fleet.aircraft ? static_cast<int>(inputs.fleet.aircraft->size()) : scenario.fleet.size;

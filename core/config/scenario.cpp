@@ -342,7 +342,8 @@ void read_operations(const Params& root, Scenario& s) {
   const auto ops = root.optional_child("operations");
   if (!ops) return;
   accept_keys(*ops, {"boarding", "deboarding", "drain", "taxi_out", "taxi_in", "fato_separation",
-                     "arrivals_first"});
+                     "arrivals_first", "ground_delay", "max_ground_delay", "min_energy_margin",
+                     "diversion_margin"});
   s.operations.boarding_s = ops->quantity("boarding", "120 s", {0.0, kMaxDuration});
   s.operations.deboarding_s = ops->quantity("deboarding", "120 s", {0.0, kMaxDuration});
   s.operations.drain_s = ops->quantity("drain", "3600 s", {0.0, kMaxDuration});
@@ -350,6 +351,18 @@ void read_operations(const Params& root, Scenario& s) {
   s.operations.taxi_in_s = ops->quantity("taxi_in", "30 s", {0.0, kMaxDuration});
   s.operations.fato_separation_s = ops->quantity("fato_separation", "30 s", {0.0, kMaxDuration});
   s.operations.arrivals_first = ops->boolean("arrivals_first", true);
+  s.operations.ground_delay = ops->boolean("ground_delay", true);
+  s.operations.max_ground_delay_s =
+      ops->quantity("max_ground_delay", "30 min", {0.0, kMaxDuration});
+  s.operations.min_energy_margin = ops->number("min_energy_margin", 0.05, {0.0, 1.0});
+  s.operations.diversion_margin = ops->number("diversion_margin", 0.0, {-1.0, 1.0});
+  if (s.operations.diversion_margin > s.operations.min_energy_margin) {
+    ops->fail("diversion_margin",
+              "the diversion margin (" + std::to_string(s.operations.diversion_margin) +
+                  ") lies above the minimum-energy margin (" +
+                  std::to_string(s.operations.min_energy_margin) + ")",
+              "an aircraft declares minimum energy before it diverts: lower diversion_margin");
+  }
 }
 
 void read_airspace(const Params& root, Scenario& s) {
@@ -364,7 +377,7 @@ void read_airspace(const Params& root, Scenario& s) {
 void read_planning(const Params& root, const fs::path& base_dir, Scenario& s) {
   const auto planning = root.optional_child("planning");
   if (!planning) return;
-  accept_keys(*planning, {"step", "soc_levels", "max_wait", "limit_parking", "plan"});
+  accept_keys(*planning, {"step", "soc_levels", "max_wait", "limit_parking", "plan", "replay"});
   s.planning.step_s = planning->quantity("step", "5 min", {1.0, kMaxPlanningStep});
   const double steps = s.horizon_s / s.planning.step_s;
   if (std::abs(steps - std::round(steps)) > 1e-9 || std::round(steps) < 1) {
@@ -377,6 +390,8 @@ void read_planning(const Params& root, const fs::path& base_dir, Scenario& s) {
   s.planning.soc_levels = static_cast<int>(planning->integer("soc_levels", 32, {1.0, 1000.0}));
   s.planning.max_wait_s = planning->quantity("max_wait", "5 min", {0.0, kMaxDuration});
   s.planning.limit_parking = planning->boolean("limit_parking", true);
+  s.planning.replay = planning->boolean("replay", false);
+  if (const ParamNode* node = planning->node().find("replay")) s.planning.replay_mark = node->mark;
   const std::string plan = planning->string("plan", "");
   if (!plan.empty()) {
     const fs::path p(plan);

@@ -74,6 +74,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -107,6 +108,10 @@ struct OperationsSpec {
   double taxi_in_s = 30.0;
   double fato_separation_s = 30.0;
   bool arrivals_first = true;
+  bool ground_delay = true;
+  double max_ground_delay_s = std::numeric_limits<double>::infinity();  // none
+  double min_energy_margin = 0.05;
+  double diversion_margin = 0.0;
 };
 
 // Per-vertiport overrides of the operations' ground times, and a named layout preset (its names
@@ -130,6 +135,8 @@ struct PlanningSpec {
   bool limit_parking = true;       // the plan respects each vertiport's parking_pads
   std::filesystem::path plan_dir;  // absolute; empty: solve at the start of the run
   sdk::SourceMark plan_mark;
+  bool replay = false;  // fly the plan in its own world (network/day_state.hpp, DayInputs::replay)
+  sdk::SourceMark replay_mark;
 };
 
 struct Scenario {

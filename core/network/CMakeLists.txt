@@ -3,6 +3,7 @@
 # only through the SDK's interfaces (the app wires plugin instances in), not the plugin host.
 add_library(vertisim_network STATIC
   airspace.cpp
+  arrival_safety.cpp
   audit.cpp
   day_recorder.cpp
   day_simulation.cpp

@@ -178,17 +178,22 @@ AuditResult audit(const DayState& day) {
     }
   });
 
-  // ---- flights: every one started either landed or is still under way.
-  std::size_t under_way = 0;
+  // ---- flights: every one started either landed, is still under way, or ended when its
+  // aircraft's battery ran empty in the air.
+  std::size_t under_way = 0, ended = 0;
   for (const AircraftAgent& a : day.aircraft) {
     if (a.activity == Activity::takeoff || a.activity == Activity::flying ||
         a.activity == Activity::holding || a.activity == Activity::landing)
       ++under_way;
+    if (a.activity == Activity::out_of_service) ++ended;
   }
-  if (count.flights_started != count.flights_completed + under_way) {
+  if (ended != count.energy_exhausted)
+    fail(std::to_string(ended) + " aircraft out of service, " +
+         std::to_string(count.energy_exhausted) + " energy exhaustions recorded");
+  if (count.flights_started != count.flights_completed + under_way + ended) {
     fail("flights not conserved: " + std::to_string(count.flights_started) + " took off, " +
          std::to_string(count.flights_completed) + " landed, " + std::to_string(under_way) +
-         " under way");
+         " under way, " + std::to_string(ended) + " ended out of service");
   }
   return r;
 }

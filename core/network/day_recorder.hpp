@@ -54,6 +54,22 @@ class DayRecorder {
   void soc_below_zero(const AircraftAgent& a, const char* where) {
     if (sink_) event("soc_below_zero", a.id, a.vertiport, -1, where);
   }
+  // Operations that keep an aircraft from running empty, and the safety event when they could
+  // not (network/arrival_safety.cpp).
+  void ground_delay(const AircraftAgent& a, double delay_s, bool timed_out) {
+    if (sink_)
+      event("ground_delay", a.id, a.origin, a.destination,
+            "delay_s=" + fmt_double(delay_s) + (timed_out ? " released_at_limit" : ""));
+  }
+  void min_energy(const AircraftAgent& a, double soc) {
+    if (sink_) event("minimum_energy", a.id, a.destination, -1, "soc=" + fmt_double(soc));
+  }
+  void diverted(const AircraftAgent& a, int from, double soc) {
+    if (sink_) event("diversion", a.id, a.destination, from, "soc=" + fmt_double(soc));
+  }
+  void energy_exhausted(const AircraftAgent& a, const std::string& where) {
+    if (sink_) event("energy_exhausted", a.id, a.destination, a.origin, where);
+  }
   // The hold at the fix (trajectory and events), once the FATO is granted.
   void hold(const AircraftAgent& a, double hold_s) {
     if (sink_) record_hold(a, hold_s);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -42,6 +43,18 @@ DaySimulation::DaySimulation(DayInputs inputs, sdk::DispatchPolicy& dispatch,
       port_(day_, recorder_, dispatch, *this),
       errors_(errors) {
   place_fleet();
+  if (day_.inputs.plan) {
+    const sdk::PlanningInputs& grid = day_.inputs.plan->inputs;
+    // This day and the next (flown in the drain period): the same periodic plan.
+    const std::size_t day = grid.flight_demand.size();
+    day_.plan_slots.assign(2 * day, 0);
+    for (const sdk::PlannedFlight& f : day_.inputs.plan->plan.flights) {
+      const std::size_t at = grid.index(f.origin, f.destination, f.departure_step);
+      if (at >= day) continue;
+      day_.plan_slots[at] += f.count;
+      day_.plan_slots[day + at] += f.count;
+    }
+  }
   day_.passengers.reserve(day_.inputs.passengers.size());
   for (const auto& r : day_.inputs.passengers) day_.passengers.push_back(PassengerAgent{r});
 }
@@ -153,6 +166,25 @@ kernel::Process DaySimulation::flight(int id) {
     set_activity(a, Activity::boarding);
     co_await sim.delay(to_ticks(day_.inputs.operations.boarding_s));
   }
+  if (day_.inputs.operations.ground_delay && !takes_plan_slot(a) &&
+      !pad_in_sight(a.destination, a.origin)) {
+    // Ground delay before airborne hold: released once the destination will have a pad for it.
+    set_activity(a, Activity::ground_delay);
+    const double since = day_.now_s();
+    // In ticks: a limit reached by sums of seconds could stop a hair short of it for ever.
+    const double limit_s = day_.inputs.operations.max_ground_delay_s;
+    const kernel::Tick release = std::isfinite(limit_s) ? sim.now() + to_ticks(limit_s)
+                                                        : std::numeric_limits<kernel::Tick>::max();
+    bool at_limit = false;
+    while (!pad_in_sight(a.destination, a.origin)) {
+      if (sim.now() >= release) {
+        at_limit = true;
+        break;
+      }
+      co_await sim.delay(std::min(to_ticks(kGroundDelayRecheckS), release - sim.now()));
+    }
+    end_ground_delay(a, since, at_limit);
+  }
   set_activity(a, Activity::taxi_out);  // pad -> FATO, keeping the pad
   co_await sim.delay(to_ticks(origin.layout.taxi_out_s));
 
@@ -165,12 +197,29 @@ kernel::Process DaySimulation::flight(int id) {
   const double to_fix =
       a.leg.duration(FlightPhase::hover_climb) + en_route_duration_s(a.leg) + a.airspace_delay_s;
   co_await sim.delay(to_ticks(to_fix));
+  kernel::start(arrival(id));
+}
+
+// From the approach fix of the destination until parked there: hold for a pad, then a FATO
+// (with the energy watch of arrival_safety.cpp: minimum-energy priority, diversion, exhaustion),
+// land, taxi in, deboard.
+kernel::Process DaySimulation::arrival(int id) {
+  AircraftAgent& a = day_.agent(id);
+  Vertiport& destination = day_.port(a.destination);
+  kernel::Simulator& sim = day_.sim;
 
   reach_fix(a);  // holds at the approach fix until a pad is assigned, then a FATO is free
-  co_await destination.pads->acquire();
+  if (a.activity == Activity::out_of_service) co_return;  // the battery ran empty en route
+  if (destination.free_pads() == 0 || destination.pads->queue_length() > 0) watch_energy(a);
+  co_await destination.pads->acquire(a.min_energy ? kMinEnergyPriority : kPadPriority,
+                                     &a.pad_request);
   a.pad_at = a.destination;
   a.waiting = Waiting::fato;
-  co_await destination.fato->acquire(destination.fato_priority_arrival);
+  if (!a.energy_watched && destination.fato->in_use() == destination.fato->capacity())
+    watch_energy(a);
+  co_await destination.fato->acquire(
+      a.min_energy ? destination.fato_priority_arrival - 1 : destination.fato_priority_arrival,
+      &a.fato_request);
 
   start_landing(a);  // the hover descent onto the FATO
   co_await sim.delay(to_ticks(a.leg.duration(FlightPhase::hover_descent)));
@@ -210,7 +259,7 @@ kernel::Process DaySimulation::charging(int id) {
   a.charger_at = a.vertiport;
   a.charge_start_s = day_.now_s();
   count.charge_wait_s += a.charge_start_s - a.charge_request_s;
-  const double duration = day_.charge_time_s(a.soc, a.charge_target);
+  const double duration = day_.session_s(a.soc, a.charge_target, a.charge_request_s);
   if (!std::isfinite(duration) || duration < 0.0) {
     throw std::runtime_error("the charger returned charging time " + std::to_string(duration) +
                              " s from SoC " + std::to_string(a.soc) + " to " +
@@ -235,7 +284,7 @@ kernel::Process DaySimulation::enter_from_previous_day(int id, kernel::Tick at) 
   AircraftAgent& a = day_.agent(id);
   co_await day_.sim.delay(at - day_.sim.now());
   a.waiting = Waiting::pad;
-  co_await day_.port(a.destination).pads->acquire();
+  co_await day_.port(a.destination).pads->acquire(kPadPriority);
   a.waiting = Waiting::none;
   a.pad_at = a.vertiport = a.destination;
   park(a);
@@ -267,12 +316,13 @@ void DaySimulation::lift_off(AircraftAgent& a) {
   a.soc_liftoff = a.soc;
   const int passengers = static_cast<int>(a.on_board.size());
   // The energy drawn is the flight engine's for the real lift-off time and load.
-  a.leg = day_.leg(a.origin, a.destination, passengers, now);
+  a.leg = day_.flight_leg(a.origin, a.destination, passengers, a.command_s, now);
   const double climb_s = a.leg.duration(FlightPhase::hover_climb) +
                          a.leg.duration(FlightPhase::climb_transition) +
                          a.leg.duration(FlightPhase::climb);
   a.airspace_delay_s = day_.airspace.reserve(a.origin, a.destination, a.id, a.leg, now + climb_s);
-  a.delay_energy_j = a.airspace_delay_s * a.leg.mean_power_w(FlightPhase::cruise);
+  a.delay_energy_j =
+      day_.replaying() ? 0.0 : a.airspace_delay_s * a.leg.mean_power_w(FlightPhase::cruise);
   a.hold_energy_j = 0.0;
   a.hold_power_w = -1.0;
   for (int p : a.on_board) {
@@ -291,8 +341,16 @@ void DaySimulation::reach_fix(AircraftAgent& a) {
   a.fix_s = day_.now_s();
   const double used =
       a.leg.energy(FlightPhase::hover_climb) + en_route_energy_j(a.leg) + a.delay_energy_j;
+  if (a.soc_liftoff - used / cap < 0.0) {
+    exhaust(a, a.soc_liftoff - used / cap, "en route to the approach fix");
+    return;
+  }
   settle_soc(a, a.soc_liftoff - used / cap, "the flight to the approach fix");
   a.soc_fix = a.soc;
+  a.energy_watched = false;
+  a.min_energy = false;
+  a.pad_request = {};
+  a.fato_request = {};
   a.hold_power_w = day_.hold_power_w(a.destination, static_cast<int>(a.on_board.size()), a.fix_s);
   recorder_.flight_phases(a);
   set_activity(a, Activity::holding);
@@ -313,7 +371,10 @@ void DaySimulation::start_landing(AircraftAgent& a) {
     count.max_hold_s = std::max(count.max_hold_s, hold);
     v.max_hold_s = std::max(v.max_hold_s, hold);
     a.hold_energy_j = a.hold_power_w * hold;
-    settle_soc(a, a.soc - a.hold_energy_j / day_.inputs.aircraft.battery_capacity_j, "holding");
+    // At most to empty: the exhaustion event of the hold ends it there, unless the FATO was
+    // granted in that very tick.
+    settle_soc(a, std::max(0.0, a.soc - a.hold_energy_j / day_.inputs.aircraft.battery_capacity_j),
+               "holding");
     recorder_.hold(a, hold);
   }
   a.fato_at = a.destination;
@@ -328,7 +389,14 @@ void DaySimulation::touch_down(AircraftAgent& a) {
   DayCounters& count = day_.counters;
   const double cap = day_.inputs.aircraft.battery_capacity_j;
   const double now = day_.now_s();
-  settle_soc(a, a.soc - a.leg.energy(FlightPhase::hover_descent) / cap, "landing");
+  const double landed = a.soc - a.leg.energy(FlightPhase::hover_descent) / cap;
+  if (landed < 0.0) {
+    // The landing emptied the battery: it touched down (an emergency landing), with SoC 0.
+    ++count.landed_empty;
+    recorder_.energy_exhausted(a, "landing, short by " + fmt_double(-landed) + " of capacity");
+  }
+  settle_soc(a, std::max(0.0, landed), "landing");
+  count.min_landing_soc = std::min(count.min_landing_soc, a.soc);
   const auto passengers = static_cast<std::uint64_t>(a.on_board.size());
   ++count.flights_completed;
   count.passengers_flown += passengers;
@@ -356,6 +424,7 @@ void DaySimulation::touch_down(AircraftAgent& a) {
 }
 
 void DaySimulation::deliver_passengers(AircraftAgent& a) {
+  if (a.diverted) day_.counters.diverted_passengers += a.on_board.size();
   for (int p : a.on_board) {
     PassengerAgent& passenger = day_.passengers[static_cast<std::size_t>(p)];
     passenger.status = PassengerStatus::delivered;
@@ -367,6 +436,8 @@ void DaySimulation::deliver_passengers(AircraftAgent& a) {
 
 void DaySimulation::park(AircraftAgent& a) {
   a.destination = -1;
+  a.diverted = false;
+  a.diverted_from = -1;
   set_activity(a, Activity::idle);
   port_.notify({sdk::NetworkEventType::aircraft_idle, day_.now_s(), a.id, a.vertiport});
 }

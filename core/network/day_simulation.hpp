@@ -105,6 +105,8 @@ class DaySimulation final : private PolicyPort::Operations {
 
   // The processes of the day.
   kernel::Process flight(int aircraft);
+  kernel::Process arrival(int aircraft);
+  kernel::Process diversion(int aircraft);
   kernel::Process climb_off_fato(int aircraft);
   kernel::Process charging(int aircraft);
   kernel::Process enter_from_previous_day(int aircraft, kernel::Tick at);
@@ -120,6 +122,19 @@ class DaySimulation final : private PolicyPort::Operations {
   void block_fato(int vertiport);
   void set_activity(AircraftAgent& a, Activity activity);
   void settle_soc(AircraftAgent& a, double new_soc, const char* where);
+
+  // Operations that keep an aircraft from flying itself empty (arrival_safety.cpp).
+  static constexpr double kGroundDelayRecheckS = 10.0;
+  static constexpr int kMinEnergyPriority = 0;  // pad queue: minimum-energy holders first
+  static constexpr int kPadPriority = 1;
+  bool takes_plan_slot(const AircraftAgent& a);
+  bool pad_in_sight(int destination, int origin) const;
+  bool held_chain_reaches(int from, int to, int hops) const;
+  void end_ground_delay(AircraftAgent& a, double since_s, bool at_limit);
+  void watch_energy(AircraftAgent& a);
+  void declare_min_energy(AircraftAgent& a);
+  void consider_diversion(AircraftAgent& a);
+  void exhaust(AircraftAgent& a, double soc, const std::string& where);
 
   void place_fleet();
   void run_events();  // the kernel until the horizon and drain; errors name the time

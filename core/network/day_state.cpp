@@ -52,7 +52,68 @@ FlightLeg DayState::leg(int origin, int destination, int passengers, double depa
   return l;
 }
 
+namespace {
+
+// The plan's level of a SoC value: the highest level whose SoC it holds (within rounding).
+int level_of(const sdk::PlanningInputs& in, double soc) {
+  if (soc >= 1.0 - 1e-9) return in.soc_levels;
+  const double k = std::floor((soc - in.reserve_soc) / in.level_soc + 1e-6);
+  return static_cast<int>(std::clamp(k, 0.0, static_cast<double>(in.soc_levels)));
+}
+
+}  // namespace
+
+FlightLeg DayState::flight_leg(int origin, int destination, int passengers, double command_s,
+                               double liftoff_s) const {
+  FlightLeg l = leg(origin, destination, passengers, liftoff_s);
+  if (!replaying()) return l;
+  const sdk::PlanningInputs& in = inputs.plan->inputs;
+  const long long step =
+      static_cast<long long>(std::floor(command_s / in.step_s + 1e-9)) % std::max(1, in.steps);
+  const std::size_t cell = in.index(origin, destination, static_cast<int>(step));
+  if (cell >= in.flight_steps.size()) return l;
+  const double ground = inputs.operations.boarding_s +
+                        vertiports[static_cast<std::size_t>(origin)].layout.taxi_out_s +
+                        vertiports[static_cast<std::size_t>(destination)].layout.taxi_in_s +
+                        inputs.operations.deboarding_s;
+  // Free at the destination by the end of the plan's τ steps from the command's step (an arc
+  // of step t ends at step t + τ, also when commanded late in its step): the engine's leg when it
+  // fits (the rest of the rounded-up τ is waited out there, as the plan does), else the leg that
+  // fits.
+  const double free_s =
+      (std::floor(command_s / in.step_s + 1e-9) + in.flight_steps[cell]) * in.step_s;
+  const double duration = std::min(l.duration_s, std::max(0.0, free_s - command_s - ground));
+  const double energy = in.flight_levels[cell] * in.level_soc * inputs.aircraft.battery_capacity_j;
+  // The engine's phases keep their shape; their times and energies are scaled to the plan's.
+  const double t_scale = l.duration_s > 0.0 ? duration / l.duration_s : 0.0;
+  const double e_scale = l.energy_j > 0.0 ? energy / l.energy_j : 0.0;
+  for (std::size_t k = 0; k < kPhases; ++k) {
+    l.phase_duration_s[k] *= t_scale;
+    l.phase_energy_j[k] *= e_scale;
+  }
+  if (l.duration_s <= 0.0) l.phase_duration_s[flight::phase_index(FlightPhase::cruise)] = duration;
+  if (l.energy_j <= 0.0) l.phase_energy_j[flight::phase_index(FlightPhase::cruise)] = energy;
+  l.duration_s = duration;
+  l.energy_j = energy;
+  l.soc_used = in.flight_levels[cell] * in.level_soc;
+  return l;
+}
+
+double DayState::session_s(double soc_from, double soc_to, double request_s) const {
+  if (!replaying()) return charge_time_s(soc_from, soc_to);
+  const sdk::PlanningInputs& in = inputs.plan->inputs;
+  const int from = level_of(in, soc_from), to = level_of(in, soc_to);
+  if (to <= from) return 0.0;
+  const int steps = in.charge_steps(from, to);
+  if (steps < 0) return charge_time_s(soc_from, soc_to);
+  if (!std::isfinite(request_s)) return steps * in.step_s;
+  // A session asked for in step t ends at step t + d, as in the plan.
+  const double end = (std::floor(request_s / in.step_s + 1e-9) + steps) * in.step_s;
+  return std::max(0.0, end - now_s());
+}
+
 double DayState::hold_power_w(int vertiport, int passengers, double time_s) const {
+  if (replaying()) return 0.0;  // the plan's κ covers the whole flight
   const double w = flights.hold_power_w ? flights.hold_power_w(vertiport, passengers, time_s) : 0.0;
   if (!std::isfinite(w) || w < 0.0) {
     throw std::runtime_error("flight calculator returned hold power " + fmt_double(w) + " W");

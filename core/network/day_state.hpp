@@ -14,6 +14,7 @@
 #include <array>
 #include <cstdint>
 #include <deque>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -37,6 +38,13 @@ struct OperationsSpec {
   double deboarding_s = 120.0;  // disembark
   double drain_s = 3600.0;      // after the horizon: no new passengers, flights still land
   bool arrivals_first = true;   // FATO queue: aircraft holding at the fix go before departures
+  // Energy safety (network/arrival_safety.cpp, docs/architecture.md "Operations that do not
+  // run an aircraft empty").
+  bool ground_delay = true;  // hold departures on the ground until a pad is in sight
+  // Released then anyway (to hold or divert in the air); infinite: held until a pad is in sight.
+  double max_ground_delay_s = std::numeric_limits<double>::infinity();
+  double min_energy_margin = 0.05;  // SoC above the reserve where a holder declares it
+  double diversion_margin = 0.0;    // SoC above the reserve where a holder without pad diverts
 };
 
 struct FleetPlacement {
@@ -70,6 +78,14 @@ struct DayInputs {
   AirspaceSpec airspace;
   // The fleet plan offered to the policy through NetworkView::plan() (may be null).
   std::shared_ptr<const sdk::RunPlan> plan;
+  // Replay (`planning.replay`, needs `plan`): the day is flown in the plan's own world. A flight
+  // commanded in step t is free at its destination by step t + τ_ij^t (its leg is the flight
+  // engine's, shortened to fit less the boarding, taxi and deboarding times where it is longer;
+  // what the rounding leaves is waited out there, as in the plan) and uses exactly κ_ij^t
+  // levels; holding and airspace delays draw no energy (κ covers the flight); a charge session
+  // from level x to y asked for in step t ends at the start of step t + d, at level y. A verified
+  // plan replayed must then be flown exactly (docs/architecture.md, "Plan replay").
+  bool replay = false;
 };
 
 // What the summary and the audit count over the day.
@@ -83,7 +99,17 @@ struct DayCounters {
   std::uint64_t empty_flights = 0;          // completed with nobody on board
   std::uint64_t passengers_flown = 0;       // on completed flights
   std::uint64_t reserve_violations = 0;
-  std::uint64_t negative_soc_events = 0;
+  std::uint64_t negative_soc_events = 0;  // a bug now: exhaustion is a safety event
+  std::uint64_t energy_exhausted = 0;     // aircraft whose battery ran empty in the air
+  std::uint64_t landed_empty = 0;         // landings whose hover descent emptied the battery
+  double min_landing_soc = 1.0;
+  std::uint64_t ground_delays = 0;
+  std::uint64_t ground_delay_timeouts = 0;
+  double ground_delay_s = 0.0;
+  std::uint64_t min_energy_priorities = 0;
+  std::uint64_t diversions = 0;
+  std::uint64_t diverted_passengers = 0;
+  std::uint64_t expected_hold_refusals = 0;
   std::uint64_t holds = 0;
   std::uint64_t charge_sessions = 0;
   std::uint64_t passengers_arrived = 0;
@@ -125,6 +151,9 @@ struct DayState {
   std::vector<AircraftAgent> aircraft;  // never reallocated once the day is built
   std::vector<PassengerAgent> passengers;
   std::vector<std::deque<int>> queues;  // [origin * n + destination] -> waiting passenger ids
+  // A plan-driven run: the planned departures per (origin, destination, step) not yet flown
+  // (PlanningInputs::index), the arrival slots that exempt them from ground delay.
+  std::vector<int> plan_slots;
   DayCounters counters;
 
   double now_s() const { return kernel::to_seconds(sim.now()); }
@@ -148,6 +177,16 @@ struct DayState {
 
   // The calculator's leg; throws std::runtime_error for a negative or non-finite one.
   FlightLeg leg(int origin, int destination, int passengers, double departure_s) const;
+  // The leg a flight commanded at `command_s` and lifting off at `liftoff_s` flies: leg() at the
+  // lift-off time, or in a replay the plan's leg of the command's step.
+  FlightLeg flight_leg(int origin, int destination, int passengers, double command_s,
+                       double liftoff_s) const;
+  // Seconds a charge from `soc_from` to `soc_to` takes: the charger's, or in a replay the plan's
+  // session between the levels of the two SoC values — until the end of its planned steps
+  // counted from the step of `request_s` when given (NaN: its whole planned length).
+  double session_s(double soc_from, double soc_to,
+                   double request_s = std::numeric_limits<double>::quiet_NaN()) const;
+  bool replaying() const { return inputs.replay && inputs.plan; }
   // The calculator's hold power at the fix (0 without one); throws for a negative or NaN one.
   double hold_power_w(int vertiport, int passengers, double time_s) const;
   double charge_time_s(double soc_from, double soc_to) const;

@@ -121,6 +121,20 @@ sdk::RunSummary summarize(const DayState& day) {
   metric("aircraft.min_soc", count.min_soc_seen, "1");
   metric("aircraft.reserve_violations", static_cast<double>(count.reserve_violations), "1");
   metric("aircraft.soc_below_zero", static_cast<double>(count.negative_soc_events), "1");
+
+  // Safety and the operations that keep an aircraft from flying itself empty.
+  const auto n = [](std::uint64_t v) { return static_cast<double>(v); };
+  metric("safety.energy_exhausted", n(count.energy_exhausted), "1");
+  metric("safety.landed_empty", n(count.landed_empty), "1");
+  metric("safety.reserve_intrusions", n(count.reserve_violations), "1");
+  metric("safety.min_landing_soc", count.min_landing_soc, "1");
+  metric("operations.ground_delays", n(count.ground_delays), "1");
+  metric("operations.ground_delay_s", count.ground_delay_s, "s");
+  metric("operations.ground_delays_released_at_limit", n(count.ground_delay_timeouts), "1");
+  metric("operations.min_energy_priorities", n(count.min_energy_priorities), "1");
+  metric("operations.diversions", n(count.diversions), "1");
+  metric("operations.diverted_passengers", n(count.diverted_passengers), "1");
+  metric("operations.expected_hold_refusals", n(count.expected_hold_refusals), "1");
   std::array<double, kActivities> total{};
   for (const auto& a : day.aircraft) {
     for (std::size_t k = 0; k < kActivities; ++k) total[k] += a.time_s[k];

@@ -47,7 +47,8 @@ sdk::FlightEstimate PolicyPort::estimate_flight(int origin, int destination, int
     return {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN(),
             std::numeric_limits<double>::quiet_NaN()};
   }
-  sdk::FlightEstimate e = day_.leg(origin, destination, passengers, departure_s).estimate();
+  sdk::FlightEstimate e =
+      day_.flight_leg(origin, destination, passengers, departure_s, departure_s).estimate();
   e.duration_s += day_.vertiports[static_cast<std::size_t>(origin)].layout.taxi_out_s +
                   day_.vertiports[static_cast<std::size_t>(destination)].layout.taxi_in_s;
   return e;
@@ -92,11 +93,34 @@ sdk::CommandResult PolicyPort::fly(const sdk::FlyCommand& c) {
   }
   auto& waiting = day_.queue(a.vertiport, c.destination);
   const int boarding = std::min<int>(c.max_passengers, static_cast<int>(waiting.size()));
-  const FlightLeg estimate = day_.leg(a.vertiport, c.destination, boarding, now_s());
+  const FlightLeg estimate =
+      day_.flight_leg(a.vertiport, c.destination, boarding, now_s(), now_s());
   if (!(a.soc - estimate.soc_used >= day_.inputs.aircraft.reserve_soc - 1e-12)) {
     return reject(a.id, who + " has SoC " + fmt_double(a.soc) + " but the flight uses " +
                             fmt_double(estimate.soc_used) + " and the reserve is " +
                             fmt_double(day_.inputs.aircraft.reserve_soc));
+  }
+
+  // The hold to expect at the destination: its FATO sequencing behind the aircraft holding
+  // there now (each a landing plus the separation), at the hold power there.
+  int holding = 0;
+  for (const AircraftAgent& b : day_.aircraft)
+    holding += b.activity == Activity::holding && b.destination == c.destination ? 1 : 0;
+  if (holding > 0) {
+    const double hold_s = holding * (estimate.duration(flight::FlightPhase::hover_descent) +
+                                     day_.port(c.destination).layout.fato_separation_s);
+    const double arrival_s = now_s() + estimate.duration_s;
+    const double hold_soc = hold_s * day_.hold_power_w(c.destination, boarding, arrival_s) /
+                            day_.inputs.aircraft.battery_capacity_j;
+    if (!(a.soc - estimate.soc_used - hold_soc >= day_.inputs.aircraft.reserve_soc - 1e-12)) {
+      ++day_.counters.expected_hold_refusals;
+      return reject(a.id, who + " has SoC " + fmt_double(a.soc) + ", the flight uses " +
+                              fmt_double(estimate.soc_used) + " and the expected hold at " +
+                              day_.port_id(c.destination) + " (" + fmt_double(hold_s) + " s, " +
+                              std::to_string(holding) + " holding) " + fmt_double(hold_soc) +
+                              ": it would land below the reserve " +
+                              fmt_double(day_.inputs.aircraft.reserve_soc));
+    }
   }
 
   // The longest-waiting passengers for that destination board.

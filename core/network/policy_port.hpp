@@ -49,7 +49,7 @@ class PolicyPort final : public sdk::NetworkView, public sdk::CommandSink {
                                       double departure_s) const override;
   int free_chargers(int vertiport) const override;
   double charge_time_s(double soc_from, double soc_to) const override {
-    return day_.charge_time_s(soc_from, soc_to);
+    return day_.session_s(soc_from, soc_to);
   }
   const std::vector<sdk::PassengerRequest>& demand() const override {
     return day_.inputs.passengers;

@@ -66,7 +66,8 @@ Vertiport::Vertiport(kernel::Simulator& sim, const sdk::VertiportInfo& info,
                                             kernel::QueueDiscipline::priority);
   if (!arrivals_first) fato_priority_departure = fato_priority_arrival;
   if (info.parking_pads > 0)
-    pads = std::make_unique<kernel::Resource>(sim, info.id + ".pads", info.parking_pads);
+    pads = std::make_unique<kernel::Resource>(sim, info.id + ".pads", info.parking_pads,
+                                              kernel::QueueDiscipline::priority);
   if (info.chargers > 0)
     chargers = std::make_unique<kernel::Resource>(sim, info.id + ".chargers", info.chargers);
 }

@@ -11,8 +11,9 @@
 //            default). A take-off or landing holds one unit for the movement (hover climb /
 //            hover descent) and then for `fato_separation_s` more: the next movement on that FATO
 //            can start only then.
-// - pads:    `parking_pads` units, FIFO. An aircraft on the ground holds one from the moment a pad
-//            is assigned to it at the approach fix (so it never lands without a pad to go to)
+// - pads:    `parking_pads` units, priority queue (FIFO among equals: an aircraft that declared
+//            minimum energy goes first). An aircraft on the ground holds one from the moment a
+//            pad is assigned to it at the approach fix (so it never lands without a pad to go to)
 //            until its take-off starts. An arriving aircraft with no free pad holds at the fix.
 // - chargers: `chargers` units, FIFO (absent when the vertiport has none). A charger belongs to a
 //            pad; an aircraft that charges holds a pad and a charger. Pads are interchangeable:

@@ -12,6 +12,7 @@ function(vertisim_add_cli_test name)
 endfunction()
 
 vertisim_add_cli_test(cli_test cli_test.cpp)
+vertisim_add_cli_test(plan_replay_test plan_replay_test.cpp)
 
 # An out-of-tree plugin built against the installed SDK with find_package(vertisim).
 add_test(NAME external_plugin_build

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "cli_runner.hpp"
+#include "plan_replay.hpp"
 #include "temp_folder.hpp"
 
 namespace {
@@ -341,6 +342,8 @@ TEST(Cli, ThePaperScenarioIsPlannedOptimallyAndFlownWithZeroSpill) {
   EXPECT_EQ(summary_value(run.output, "plan.flights.flown"),
             summary_value(run.output, "plan.flights.planned"))
       << run.output;
+  // Replayed in its own world, the plan is flown exactly (tests/app/plan_replay.hpp).
+  plan_replay::expect_exact_replay(VERTISIM_CLI, kDefaultScenario, "", plan_dir, 28);
 }
 
 // The shipped five-vertiport network on its own grid (15-min steps, 8 levels, charger and
@@ -382,6 +385,7 @@ TEST(Cli, TheFiveVertiportNetworkIsPlannedOptimallyAndFlownWithZeroSpill) {
   EXPECT_EQ(summary_value(run.output, "plan.flights.flown"),
             summary_value(run.output, "plan.flights.planned"))
       << run.output;
+  plan_replay::expect_exact_replay(VERTISIM_CLI, scenario, "", plan_dir, 36);
 }
 
 TEST(Cli, AStalePlanIsRefusedWithTheFirstDifference) {

@@ -104,6 +104,7 @@ TEST(DayProcesses, ALandingAndATakeOffQueuedInTheSameTickGoByTheFatoPriority) {
 // SoC falling, and the records show the hold.
 TEST(DayProcesses, HoldingForAPadThenLanding) {
   DayInputs in = two_vertiports(1, 1);
+  in.operations.ground_delay = false;  // the airborne hold itself (energy_safety_test: on)
   in.network.vertiports[1].parking_pads = 1;
   in.network.vertiports[1].chargers = 1;
   const PhasedFlight flight;  // hold power 400 kW

@@ -370,6 +370,7 @@ TEST(DaySimulation, AirspaceSeparatesCruisingAircraft) {
 
 TEST(DaySimulation, ArrivalWithoutAFreePadHoldsUntilOneIsFreed) {
   DayInputs in = two_vertiports(1, 1);
+  in.operations.ground_delay = false;         // the airborne hold itself (energy_safety_test: on)
   in.network.vertiports[1].parking_pads = 1;  // taken by the aircraft parked at B
   in.network.vertiports[1].chargers = 1;
   PhasedFlight flight;

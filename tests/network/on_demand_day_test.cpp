@@ -183,24 +183,30 @@ TEST(Audit, ImpossibleCommandsAreRejectedAndTheStateStaysConsistent) {
   EXPECT_TRUE(r.audit.passed) << r.audit.failures.front();
 }
 
-// A policy that sends an aircraft where no pad will ever be free: it holds at the fix until its
-// battery is below zero. The host cannot refuse the command (the pad might have been freed);
-// the audit reports the impossible SoC.
-TEST(Audit, PolicyThatStrandsAnAircraftAtAFullVertiportFailsTheAudit) {
-  DayInputs in = two_vertiports(1, 1);
-  in.network.vertiports[1].parking_pads = 1;
-  in.network.vertiports[1].chargers = 1;
-  ScriptedPolicy policy(
-      [](const sdk::NetworkEvent& e, const sdk::NetworkView&, sdk::CommandSink& c) {
-        if (e.type == NetworkEventType::start) c.fly({0, 1, 0});
-      });
-  FlatCharger charger(315e3);
-  DaySimulation day(in, policy, charger, PhasedFlight{}.calculator());
-  const DayResult r = day.run();
-  EXPECT_FALSE(r.audit.passed);
-  EXPECT_TRUE(mentions(r.audit, "below zero")) << r.audit.failures.front();
-  EXPECT_GT(metric(r, "aircraft.soc_below_zero"), 0.0);
-  EXPECT_EQ(metric(r, "flights.in_progress_at_end"), 1.0);
+// A policy that sends an aircraft where no pad will ever be free. With ground delay (the
+// default) it never leaves A: held on its pad to the end. Without, it holds at the fix until its
+// battery is empty (A, its only alternate, is out of reach by then); the host cannot refuse the
+// command (the pad might have been freed). Running empty is a recorded safety event, not a
+// broken state: the audit passes and no SoC below zero is settled.
+TEST(Audit, PolicyThatStrandsAnAircraftAtAFullVertiportIsASafetyEventNotAFailedAudit) {
+  for (const bool ground_delay : {true, false}) {
+    DayInputs in = two_vertiports(1, 1);
+    in.network.vertiports[1].parking_pads = 1;
+    in.network.vertiports[1].chargers = 1;
+    in.operations.ground_delay = ground_delay;
+    ScriptedPolicy policy(
+        [](const sdk::NetworkEvent& e, const sdk::NetworkView&, sdk::CommandSink& c) {
+          if (e.type == NetworkEventType::start) c.fly({0, 1, 0});
+        });
+    FlatCharger charger(315e3);
+    DaySimulation day(in, policy, charger, PhasedFlight{}.calculator());
+    const DayResult r = day.run();
+    EXPECT_TRUE(r.audit.passed) << r.audit.failures.front();
+    EXPECT_EQ(metric(r, "safety.energy_exhausted"), ground_delay ? 0.0 : 1.0);
+    EXPECT_EQ(metric(r, "flights.started"), ground_delay ? 0.0 : 1.0);
+    EXPECT_EQ(metric(r, "aircraft.soc_below_zero"), 0.0);
+    EXPECT_EQ(metric(r, "aircraft.min_soc"), ground_delay ? 1.0 : 0.0);
+  }
 }
 
 // Breaking the state from inside (test peer) during a run: the audit names what broke. `act`

@@ -50,6 +50,9 @@ enum class AircraftState : std::uint8_t {
   holding,   // at the approach fix, waiting for the FATO
   arriving,  // landing and taxi in
   deboarding,
+  // Its battery ran empty in the air (a recorded safety event): it takes no more part in the
+  // day and accepts no command.
+  out_of_service,
 };
 
 constexpr const char* to_string(AircraftState state) {
@@ -62,6 +65,7 @@ constexpr const char* to_string(AircraftState state) {
     case AircraftState::holding: return "holding";
     case AircraftState::arriving: return "arriving";
     case AircraftState::deboarding: return "deboarding";
+    case AircraftState::out_of_service: return "out_of_service";
   }
   return "unknown";
 }

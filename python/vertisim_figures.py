@@ -24,12 +24,15 @@ Figures (file stem: content -- tables read):
                      A->B and B->A -- clusters, study
   charging_time      mean total charging time per plan (h) at A and at B per distance, over
                      the plans that have a fleet, min-max bars -- plans, study
-  fleet_heatmap      fleet per distance x cluster (status marked), plus the resilient fleet
-                     -- plans, resilient_fleet, study
+  fleet_heatmap      fleet per distance x cluster (status marked), plus the resilient fleet,
+                     or why there is none (resilient_fleet.cause) -- plans, resilient_fleet,
+                     study
   elbow              explained variation (%) vs number of clusters, one line per distance
                      -- elbow, study
   spill_matrix       per distance: spill share of the plan of cluster i flown on the medoid
-                     day of cluster j -- cross
+                     day of cluster j; a failed run and a cluster without a plan are drawn
+                     as such (hatched, labelled, in the legend), never as 0 %, and a run with
+                     a safety event is outlined -- cross, plans
 
 Cluster c has the colour tab10[c mod 10] in every figure.
 
@@ -66,6 +69,7 @@ import os
 import pathlib
 import sqlite3
 import sys
+import textwrap
 
 import matplotlib
 
@@ -75,7 +79,7 @@ import numpy as np  # noqa: E402
 from matplotlib import colors as mcolors  # noqa: E402
 from matplotlib import patheffects  # noqa: E402
 from matplotlib.collections import LineCollection  # noqa: E402
-from matplotlib.patches import Rectangle  # noqa: E402
+from matplotlib.patches import Patch, Rectangle  # noqa: E402
 from matplotlib.ticker import MaxNLocator  # noqa: E402
 
 DPI = 150
@@ -244,7 +248,7 @@ def fig_demand(s):
     for o, d, start, n in rows:
         series.setdefault((o, d), ([], []))
         series[(o, d)][0].append(start)
-        series[(o, d)][1].append(n or 0)
+        series[(o, d)][1].append(np.nan if n is None else n)  # NULL: a gap, not 0 flights
     a = s.code("origin")
     order = sorted(series, key=lambda od: (od[0] != a, od))
     day0 = math.floor(min(r[2] for r in rows) / 86400.0) * 86400.0  # 0 unless absolute times
@@ -257,7 +261,7 @@ def fig_demand(s):
             "BA" if od == (s.code("destination"), s.code("origin")) else None)
         name = s.direction_title(direction) if direction else f"{od[0]} → {od[1]}"
         ax.step(x, y, where="post", lw=1.2, color=("C0", "C3", "C2", "C4")[i % 4],
-                label=f"{name}: {int(n.sum())} flights")
+                label=f"{name}: {int(np.nansum(n))} flights")
     ax.set_xlim(0, 24)
     ax.set_xticks(range(0, 25, 3))
     ax.set_xlabel("time of day (h)")
@@ -437,24 +441,43 @@ def fig_charging_time(s):
     return fig
 
 
+def resilient_label(fleet, plan_cluster, share, cause):
+    """What the heatmap's resilient column says for a distance: (main text, small text).
+
+    A fleet: its number, and "plan C · S %" below. No fleet (NULL): no number, but why none
+    reaches the share (resilient_fleet.cause: "spill on 12 of 100 days; ...", "no plan (...)"),
+    one line per reason; "none" only when the database gives no cause."""
+    if fleet is None:
+        if not cause:
+            return "none", None
+        lines = []
+        for part in str(cause).split("; "):
+            lines += textwrap.wrap(part, 30) or [part]
+        return None, "\n".join(lines)
+    sub = " · ".join(([f"plan {plan_cluster}"] if plan_cluster is not None else []) +
+                     ([f"{share * 100:.0f} %"] if share is not None else []))
+    return f"{fleet}", sub or None
+
+
 def fig_fleet_heatmap(s):
     """Fleet per distance x cluster (colour and number) plus the resilient fleet."""
     plans = s.q("SELECT distance_mi, cluster, status, fleet FROM plans "
                 "ORDER BY distance_mi, cluster")
-    res = {r[0]: r[1:] for r in s.q("SELECT distance_mi, fleet, plan_cluster, share, sample_days "
-                                    "FROM resilient_fleet ORDER BY distance_mi")}
+    res = {r[0]: r[1:] for r in s.q("SELECT distance_mi, fleet, plan_cluster, share, sample_days, "
+                                    "cause FROM resilient_fleet ORDER BY distance_mi")}
     distances = sorted({p[0] for p in plans} | set(res))
     clusters = sorted({p[1] for p in plans})
     nrow, ncol = len(distances), len(clusters)
-    fig, ax = plt.subplots(figsize=(max(2.2 + 0.8 * (ncol + 1), 6.0), 1.6 + 0.42 * max(nrow, 2)),
-                           layout="constrained")
+    res_w = 2.0  # the resilient column is wider: it names the cause when no fleet is resilient
+    fig, ax = plt.subplots(figsize=(max(2.2 + 0.8 * (ncol + res_w), 6.0),
+                                    1.6 + 0.42 * max(nrow, 2)), layout="constrained")
     ax.set_title("Fleet size per distance and wind-cluster plan")
     if not distances:
         no_data(ax)
         return fig
     ri = {d: i for i, d in enumerate(distances)}
     ci = {c: j for j, c in enumerate(clusters)}
-    res_col = ncol + 0.25  # x of the resilient column (a gap before it)
+    res_col = ncol - 0.25 + res_w / 2.0  # x of the resilient column's centre (a gap before it)
     grid = np.full((nrow, ncol), np.nan)
     cell = {}
     for d, c, status, fleet in plans:
@@ -467,9 +490,9 @@ def fig_fleet_heatmap(s):
     norm = mcolors.Normalize(vmin, vmax if vmax > vmin else vmin + 1)
     cmap = matplotlib.colormaps["YlGnBu"]
 
-    def paint(x, y, value, face=None, hatch=None, edge="white", ls="-"):
+    def paint(x, y, value, face=None, hatch=None, edge="white", ls="-", w=1.0):
         fc = face if face is not None else cmap(norm(value))
-        ax.add_patch(Rectangle((x - 0.5, y - 0.5), 1, 1, facecolor=fc, edgecolor=edge, lw=1.0,
+        ax.add_patch(Rectangle((x - w / 2.0, y - 0.5), w, 1, facecolor=fc, edgecolor=edge, lw=1.0,
                                ls=ls, hatch=hatch, zorder=1))
         return fc
 
@@ -503,16 +526,21 @@ def fig_fleet_heatmap(s):
                 sub = {"time_limit": "time limit", "failed": "failed",
                        "feasible": "feasible"}.get(status)
                 write(j, i, f"{fleet}", sub, fc=fc)
-    for d, (fleet, plan_cluster, share, sample_days) in res.items():
+    for d, (fleet, plan_cluster, share, sample_days, cause) in res.items():
         i = ri[d]
+        main, sub = resilient_label(fleet, plan_cluster, share, cause)
         if fleet is None:
-            fc = paint(res_col, i, None, face="0.93", hatch="//", edge="0.6")
-            write(res_col, i, "none", fc=fc)
+            fc = paint(res_col, i, None, face="0.93", hatch="//", edge="0.6", w=res_w)
+            if main is not None:
+                write(res_col, i, main, fc=fc)
+            else:  # the cause alone, on a white box over the hatching
+                lines = sub.count("\n") + 1
+                ax.text(res_col, i, sub, ha="center", va="center", zorder=3, in_layout=False,
+                        fontsize=5.5 if lines <= 2 else 4.6, linespacing=1.05, color="0.15",
+                        bbox=dict(boxstyle="round,pad=0.12", fc="white", ec="none", alpha=0.9))
         else:
-            sub = " · ".join(([f"plan {plan_cluster}"] if plan_cluster is not None else []) +
-                             ([f"{share * 100:.0f} %"] if share is not None else []))
-            write(res_col, i, f"{fleet}", sub or None, fc=paint(res_col, i, fleet))
-    ax.set_xlim(-0.5, res_col + 0.5)
+            write(res_col, i, main, sub, fc=paint(res_col, i, fleet, w=res_w))
+    ax.set_xlim(-0.5, res_col + res_w / 2.0)
     ax.set_ylim(nrow - 0.5, -0.5)
     ax.set_xticks(list(range(ncol)) + [res_col])
     ax.set_xticklabels([str(c) for c in clusters] + ["resilient"])
@@ -536,9 +564,11 @@ def fig_fleet_heatmap(s):
         need = s.float_key("zero_spill_share")
         samples = {v[3] for v in res.values() if v[3] is not None}
         of_days = f"{samples.pop()} sample days" if len(samples) == 1 else "the sample days"
-        note.append("resilient: smallest fleet whose plan has zero spill on "
+        note.append("resilient: smallest fleet whose plan flies "
                     + (f"≥ {need * 100:g} %" if need is not None else "enough")
-                    + f" of {of_days}\n(the plan's cluster · its zero-spill share)")
+                    + f" of {of_days}\nwith zero spill, no safety event and no failed run "
+                    "(the plan's cluster · that share);\nwhere none does, why not, from the "
+                    "days of the best plan")
     ax.annotate("\n".join(note), xy=(0.0, 0.0), xycoords="axes fraction", xytext=(0, -34),
                 textcoords="offset points", ha="left", va="top", fontsize=6.5, color="0.3")
     return fig
@@ -579,16 +609,64 @@ def fig_elbow(s):
     return fig
 
 
+class SpillCell:
+    """One cell of the spill matrix: kind "spill" (value: spill share in %), "failed" (the
+    run failed, e.g. an audit: no spill is known, value None) or "no plan" (the plan's cell has
+    none: infeasible, time limit, failed; value None); `safety`: the run had a safety event (an
+    aircraft's battery ran empty, or a landing below the reserve); `label`: the cell's text."""
+
+    __slots__ = ("kind", "value", "safety", "label")
+
+    def __init__(self, kind, value=None, safety=False):
+        self.kind, self.value, self.safety = kind, value, safety
+        self.label = f"{value:.0f}" if kind == "spill" else kind
+
+    def __repr__(self):
+        return f"SpillCell({self.kind!r}, {self.value!r}, safety={self.safety})"
+
+
+def spill_matrix_cells(s):
+    """What fig_spill_matrix draws: {distance: (plan clusters, day clusters, {(plan, day):
+    SpillCell})}, over the distances of `plans` and `cross`. A run without a spill count (NULL:
+    it failed) is "failed", never 0 %; a plan cluster without a plan is "no plan" throughout."""
+    plans = s.q("SELECT distance_mi, cluster, fleet FROM plans ORDER BY distance_mi, cluster")
+    runs = s.q("SELECT distance_mi, plan_cluster, day_cluster, spill, passengers, error, "
+               "energy_exhausted, reserve_intrusions FROM cross "
+               "ORDER BY distance_mi, plan_cluster, day_cluster")
+    out = {}
+    for d in sorted({p[0] for p in plans} | {r[0] for r in runs}):
+        own = [p for p in plans if p[0] == d]
+        sel = [r for r in runs if r[0] == d]
+        pcs = dcs = sorted({p[1] for p in own} | {r[1] for r in sel} | {r[2] for r in sel})
+        cells = {}
+        for _, pc, dc, sp, p, err, exhausted, intrusions in sel:
+            safety = bool(exhausted) or bool(intrusions)
+            if sp is None or err is not None:
+                cells[(pc, dc)] = SpillCell("failed", None, safety)
+            else:
+                cells[(pc, dc)] = SpillCell("spill", 100.0 * sp / p if p else 0.0, safety)
+        flown = {r[1] for r in sel}
+        for pc in pcs:
+            if pc not in flown:  # no plan (or a plan that was never flown)
+                for dc in dcs:
+                    cells[(pc, dc)] = SpillCell("no plan")
+        out[d] = (pcs, dcs, cells)
+    return out
+
+
+FAILED_STYLE = dict(facecolor="0.55", edgecolor="0.3", hatch="xx")
+NO_PLAN_STYLE = dict(facecolor="0.93", edgecolor="0.6", hatch="//")
+
+
 def fig_spill_matrix(s):
     """Per distance, spill share of the plan of cluster i flown on the medoid day of j."""
-    rows = s.q("SELECT distance_mi, plan_cluster, day_cluster, SUM(spill), SUM(passengers) "
-               "FROM cross GROUP BY distance_mi, plan_cluster, day_cluster")
-    distances = sorted({r[0] for r in rows})
+    panels = spill_matrix_cells(s)
+    distances = sorted(panels)
     n = max(len(distances), 1)
     ncols = min(4, n)
     nrows = math.ceil(n / ncols)
     # A fixed grid (in inches) rather than a layout engine: 14 panels would cost it seconds.
-    panel, hgap, vgap, left, right, top, bottom = 2.1, 0.35, 0.6, 0.6, 1.0, 0.55, 0.5
+    panel, hgap, vgap, left, right, top, bottom = 2.1, 0.35, 0.6, 0.6, 1.0, 0.55, 0.85
     width = max(left + ncols * panel + (ncols - 1) * hgap + right, 6.5)  # room for the title
     height = top + nrows * panel + (nrows - 1) * vgap + bottom
     fig = plt.figure(figsize=(width, height))
@@ -598,33 +676,45 @@ def fig_spill_matrix(s):
             for i in range(nrows)]
     fig.suptitle("Spill share: plan of a cluster flown on the medoid day of each cluster",
                  y=1.0 - 0.12 / height, va="top")
-    if not rows:
+    if not distances:
         no_data(axes[0][0])
         return fig
-    share_max = max((sp or 0) / p for _, _, _, sp, p in rows if p)
-    norm = mcolors.Normalize(0.0, max(share_max * 100.0, 1.0))
-    cmap = matplotlib.colormaps["Reds"].with_extremes(bad="0.85")
+    values = [c.value for _, _, cells in panels.values() for c in cells.values()
+              if c.kind == "spill"]
+    norm = mcolors.Normalize(0.0, max(max(values, default=0.0), 1.0))
+    cmap = matplotlib.colormaps["Reds"].with_extremes(bad="white")
     for idx, d in enumerate(distances):
         ax = axes[idx // ncols][idx % ncols]
-        sel = [r for r in rows if r[0] == d]
-        pcs = dcs = sorted({r[1] for r in sel} | {r[2] for r in sel})
+        pcs, dcs, cells = panels[d]
         m = np.full((len(pcs), len(dcs)), np.nan)
-        for _, pc, dc, sp, p in sel:
-            if p:
-                m[pcs.index(pc), dcs.index(dc)] = 100.0 * (sp or 0) / p
+        for (pc, dc), c in cells.items():
+            if c.kind == "spill":
+                m[pcs.index(pc), dcs.index(dc)] = c.value
         ax.imshow(np.ma.masked_invalid(m), cmap=cmap, norm=norm, aspect="equal",
                   interpolation="nearest")
-        if len(pcs) <= 12 and len(dcs) <= 12:
-            fs = 7 if max(len(pcs), len(dcs)) <= 8 else 5.5
-            for i in range(len(pcs)):
-                for j in range(len(dcs)):
-                    if not np.isnan(m[i, j]):
-                        ax.text(j, i, f"{m[i, j]:.0f}", ha="center", va="center", fontsize=fs,
-                                color=text_color_on(cmap(norm(m[i, j]))), in_layout=False)
-        for i in range(len(pcs)):
-            if np.isnan(m[i]).all():
-                ax.text((len(dcs) - 1) / 2.0, i, "no plan", ha="center", va="center",
-                        fontsize=7, color="0.35", style="italic", in_layout=False)
+        fs = 7 if max(len(pcs), len(dcs)) <= 8 else 5.5
+        labels = len(pcs) <= 12 and len(dcs) <= 12
+        for (pc, dc), c in sorted(cells.items()):
+            i, j = pcs.index(pc), dcs.index(dc)
+            if c.kind != "spill":
+                style = FAILED_STYLE if c.kind == "failed" else NO_PLAN_STYLE
+                ax.add_patch(Rectangle((j - 0.5, i - 0.5), 1, 1, lw=0.6, zorder=2, **style))
+            if c.safety:
+                ax.add_patch(Rectangle((j - 0.42, i - 0.42), 0.84, 0.84, fill=False,
+                                       edgecolor="black", lw=1.3, zorder=3))
+            if labels and c.kind == "spill":
+                ax.text(j, i, c.label, ha="center", va="center", fontsize=fs, zorder=4,
+                        color=text_color_on(cmap(norm(c.value))), in_layout=False)
+            elif labels and c.kind == "failed":
+                ax.text(j, i, c.label, ha="center", va="center", fontsize=fs - 1.5, zorder=4,
+                        color="white", fontweight="bold", in_layout=False)
+        for i, pc in enumerate(pcs):
+            if all(cells.get((pc, dc), SpillCell("no plan")).kind == "no plan" for dc in dcs):
+                ax.text((len(dcs) - 1) / 2.0, i, "no plan", ha="center", va="center", zorder=4,
+                        fontsize=7, color="0.35", style="italic", in_layout=False,
+                        bbox=dict(boxstyle="round,pad=0.1", fc="0.93", ec="none"))
+        ax.set_xlim(-0.5, len(dcs) - 0.5)
+        ax.set_ylim(len(pcs) - 0.5, -0.5)
         ax.set_xticks(range(len(dcs)))
         ax.set_xticklabels([str(c) for c in dcs], fontsize=7)
         ax.set_yticks(range(len(pcs)))
@@ -646,6 +736,13 @@ def fig_spill_matrix(s):
                         0.15 / width, cbar_h / height))
     cax.grid(False)
     fig.colorbar(sm, cax=cax).set_label("spill share (% of passengers)")
+    # What the cells that are not a spill share are: in every figure, so that it reads alike.
+    handles = [Patch(lw=0.6, label="failed run (no spill known)", **FAILED_STYLE),
+               Patch(lw=0.6, label="no plan for the cluster", **NO_PLAN_STYLE),
+               Patch(facecolor="white", edgecolor="black", lw=1.3,
+                     label="safety event (battery empty or landing below the reserve)")]
+    fig.legend(handles=handles, loc="lower left", bbox_to_anchor=(left / width, 0.04 / height),
+               ncol=3, fontsize=6.5, frameon=False, handlelength=1.6, columnspacing=1.2)
     return fig
 
 
@@ -665,9 +762,12 @@ READS = {
     "charging_time": {"plans": "distance_mi fleet charge_time_origin_s "
                                "charge_time_destination_s"},
     "fleet_heatmap": {"plans": "distance_mi cluster status fleet",
-                      "resilient_fleet": "distance_mi fleet plan_cluster share sample_days"},
+                      "resilient_fleet": "distance_mi fleet plan_cluster share sample_days "
+                                         "cause"},
     "elbow": {"elbow": "distance_mi clusters explained"},
-    "spill_matrix": {"cross": "distance_mi plan_cluster day_cluster passengers spill"},
+    "spill_matrix": {"cross": "distance_mi plan_cluster day_cluster passengers spill error "
+                              "energy_exhausted reserve_intrusions",
+                     "plans": "distance_mi cluster fleet"},
 }
 
 # Relative drawing time on a full-size study (the order in which processes take them).

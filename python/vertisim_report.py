@@ -5,7 +5,10 @@
 
 It sets the headline results of the paper this study reproduces beside ours, number by number
 (docs/study.md explains each comparison), then one table per stage: clusters, plans with their
-solver status, validation on the medoid days, and the wind-resilient fleet per distance.
+solver status, validation on the medoid days, resilience on the sample days, and the
+wind-resilient fleet per distance: the smallest fleet whose plan flies at least the required
+share of the sample days with zero spill, no safety event (an aircraft's battery empty, a
+landing below the reserve) and no failed run -- or, where no plan does, why not.
 Standard library only. Exit code 2 with one error line for a missing or unreadable database.
 """
 
@@ -113,6 +116,27 @@ def table(header, rows):
     return "\n".join(lines)
 
 
+def share_text(keys):
+    try:
+        return f"{100 * float(keys['zero_spill_share']):g} %"
+    except (KeyError, TypeError, ValueError):
+        return "the required share"
+
+
+def resilient_text(db, distance, row):
+    """The resilient fleet of a distance, or why there is none and the best plan's days."""
+    if row and row[0] is not None:
+        return f"{row[0]} (plan of cluster {row[1]}, {100 * row[2]:.0f} % of days)"
+    cause = row[3] if row and row[3] else "no plan reaches the share"
+    # The best candidate as the study picks it: the highest share, then the smallest fleet.
+    best = db.execute("SELECT fleet, plan_cluster, share FROM resilience WHERE distance_mi = ? "
+                      "ORDER BY share DESC, fleet, plan_cluster LIMIT 1", (distance,)).fetchone()
+    if best is None:
+        return f"none: {cause}"
+    return (f"none: {cause} (best: {best[0]}, plan of cluster {best[1]}, "
+            f"{100 * best[2]:.0f} % of days)")
+
+
 def report(db):
     keys = study_keys(db)
     ours, focus_d = headline(db, keys)
@@ -148,10 +172,14 @@ def report(db):
         "",
         "## Fleet per distance",
         "",
-        "Fleet of each cluster's plan (status in brackets where not optimal), and the smallest "
-        "plan fleet that flies at least the required share of the sample days with zero spill "
-        "(a run that fails, e.g. its audit, counts as a day with spill; `validations.error` "
-        "and `resilience.failed_days` say which).",
+        "Fleet of each cluster's plan (status in brackets where not optimal), and the resilient "
+        "fleet: the smallest plan fleet that flies at least "
+        f"{share_text(keys)} of the sample days with zero spill, no safety event (an "
+        "aircraft's battery ran empty, or an aircraft landed below the reserve) and no failed "
+        "run. A day with spill, a day with a safety event and a failed run each count against "
+        "the plan, and are counted apart (`resilience`: `spill_days`, `safety_days`, "
+        "`failed_days`); where no plan reaches the share, the column says why, from the days of "
+        "the best plan (`resilient_fleet.cause`).",
         "",
     ]
     clusters = int(keys["clusters"]) if keys.get("clusters") else 0
@@ -168,18 +196,10 @@ def report(db):
                 cells.append(f"{fleet} ({status}{lower})")
             else:
                 cells.append(f"({status})")
-        r = db.execute("SELECT fleet, plan_cluster, share FROM resilient_fleet WHERE distance_mi = ?",
-                       (d,)).fetchone()
-        if r and r[0] is not None:
-            resilient = f"{r[0]} (plan of cluster {r[1]}, {100 * r[2]:.0f} % of days)"
-        else:
-            best = db.execute("SELECT fleet, plan_cluster, share, failed_days, days FROM resilience "
-                              "WHERE distance_mi = ? ORDER BY share DESC, fleet LIMIT 1",
-                              (d,)).fetchone()
-            resilient = ("none reaches the share" if best is None else
-                         f"none; best {best[0]} (plan of cluster {best[1]}, {100 * best[2]:.0f} % "
-                         f"of days, {best[3]} of {best[4]} runs failed)")
-        rows.append([f"{d:g}"] + cells + [""] * (clusters - len(cells)) + [resilient])
+        resilient_row = db.execute("SELECT fleet, plan_cluster, share, cause FROM resilient_fleet "
+                                   "WHERE distance_mi = ?", (d,)).fetchone()
+        rows.append([f"{d:g}"] + cells + [""] * (clusters - len(cells)) +
+                    [resilient_text(db, d, resilient_row)])
     lines += [table(["mi"] + [f"c{c}" for c in range(clusters)] + ["resilient fleet"], rows), ""]
 
     lines += ["## Clusters", "",
@@ -193,14 +213,38 @@ def report(db):
                          "sd_energy_ba_kwh FROM clusters ORDER BY distance_mi, cluster")]), ""]
 
     lines += ["## Validation: each plan flown on its cluster's medoid day", "",
-              table(["mi", "cluster", "day", "fleet", "passengers", "spill", "flights flown",
-                     "delay mean / p95 / max (s)", "error"],
-                    [[f"{d:g}", c, day, fl, p, sp, f"{fo}/{fp}",
+              "Spill: passengers still waiting or on board at the end of the day; energy "
+              "exhausted: aircraft whose battery ran empty; below reserve: landings below the "
+              "reserve SoC; a failed run has no counts, only its error.", "",
+              table(["mi", "cluster", "day", "fleet", "passengers", "spill", "energy exhausted",
+                     "below reserve", "flights flown", "delay mean / p95 / max (s)", "error"],
+                    [[f"{d:g}", c, day, fl, p, sp, ex, ri, f"{fo}/{fp}",
                       "" if dm is None else f"{dm:.0f} / {d95:.0f} / {dmx:.0f}", err]
-                     for d, c, day, fl, p, sp, fp, fo, dm, d95, dmx, err in db.execute(
+                     for d, c, day, fl, p, sp, ex, ri, fp, fo, dm, d95, dmx, err in db.execute(
                          "SELECT distance_mi, cluster, day, fleet, passengers, spill, "
-                         "flights_planned, flights_flown, delay_mean_s, delay_p95_s, delay_max_s, "
-                         "error FROM validations ORDER BY distance_mi, cluster")]), ""]
+                         "energy_exhausted, reserve_intrusions, flights_planned, flights_flown, "
+                         "delay_mean_s, delay_p95_s, delay_max_s, error FROM validations "
+                         "ORDER BY distance_mi, cluster")]), ""]
+
+    lines += ["## Resilience: each plan flown on the sample days", "",
+              "Days of each kind (a day with spill can also have a safety event; a failed run "
+              "has neither); clean: zero spill, no safety event, no failed run; share: clean "
+              "days / days, the share the resilient fleet needs.", "",
+              table(["mi", "cluster", "fleet", "days", "clean", "spill", "safety events",
+                     "energy exhausted", "below reserve", "failed", "share"],
+                    [[f"{d:g}", c, fl, n, clean, sp, sf, ex, rv, fd, f"{100 * sh:.0f} %"]
+                     for d, c, fl, n, clean, sp, sf, ex, rv, fd, sh in db.execute(
+                         "SELECT distance_mi, plan_cluster, fleet, days, clean_days, spill_days, "
+                         "safety_days, exhausted_days, reserve_days, failed_days, share "
+                         "FROM resilience ORDER BY distance_mi, plan_cluster")]), ""]
+    failures = db.execute(
+        "SELECT distance_mi, plan_cluster, COUNT(*), MIN(day), error FROM sample_runs "
+        "WHERE error IS NOT NULL GROUP BY distance_mi, plan_cluster, error "
+        "ORDER BY distance_mi, plan_cluster, error").fetchall()
+    if failures:
+        lines += ["Failed runs on the sample days (`sample_runs.error`):", "",
+                  table(["mi", "cluster", "days", "first day", "error"],
+                        [[f"{d:g}", c, n, first, err] for d, c, n, first, err in failures]), ""]
 
     statuses = db.execute("SELECT status, COUNT(*) FROM plans GROUP BY status ORDER BY status").fetchall()
     lines += ["## Plans", "",

@@ -14,6 +14,7 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <random>
 #include <set>
 #include <sstream>
@@ -33,6 +34,7 @@
 #include "plugin/search_path.hpp"
 #include "study/day_clustering.hpp"
 #include "study/flight_days.hpp"
+#include "study/resilience.hpp"
 #include "study/study_database.hpp"
 #include "study/study_spec.hpp"
 #include "study/study_wind.hpp"
@@ -46,6 +48,8 @@ namespace {
 namespace fs = std::filesystem;
 using study::Cell;
 using study::Column;
+using study::opt;
+using study::opt_int;
 using study::StudySpec;
 using study::StudyTable;
 
@@ -381,18 +385,6 @@ void read_cell_result(CellPlan& cell, const std::vector<std::string>& ids) {
 
 // ---- Evaluation ---------------------------------------------------------------------------
 
-struct DayRun {
-  int passengers = 0, spill = -1, planned = 0, flown = 0;
-  double delay_mean = NAN, delay_p95 = NAN, delay_max = NAN, energy_kwh = NAN;
-  std::string error;
-};
-
-double metric(const sdk::RunSummary& s, const std::string& name) {
-  for (const auto& m : s.metrics)
-    if (m.name == name) return m.value;
-  return NAN;
-}
-
 class DayRunner {
  public:
   DayRunner(const plugin::PluginCatalog& catalog, config::Scenario scenario,
@@ -405,8 +397,8 @@ class DayRunner {
         period_start_(period_start),
         plugins_(load_plugins(catalog, scenario_)) {}
 
-  DayRun fly(const std::shared_ptr<const sdk::RunPlan>& plan, std::int64_t day_unix_s) {
-    DayRun r;
+  // The plan flown on the day of `day_unix_s`: what its summary counts, or why the run failed.
+  study::DayOutcome fly(const std::shared_ptr<const sdk::RunPlan>& plan, std::int64_t day_unix_s) {
     try {
       reload_dispatch(catalog_, scenario_, plugins_);
       const study::TimeShiftedWind wind(wind_, static_cast<double>(day_unix_s - period_start_));
@@ -415,20 +407,10 @@ class DayRunner {
       o.wind = &wind;
       o.passengers = &passengers_;
       o.plan = plan;
-      const RunReport report = run_scenario(scenario_, plugins_, o);
-      r.passengers = static_cast<int>(metric(report.summary, "passengers.arrived"));
-      r.spill = static_cast<int>(metric(report.summary, "passengers.unserved"));
-      r.planned = static_cast<int>(metric(report.summary, "plan.flights.planned"));
-      r.flown = static_cast<int>(metric(report.summary, "plan.flights.flown"));
-      r.delay_mean = metric(report.summary, "plan.flight_delay_s.mean");
-      r.delay_p95 = metric(report.summary, "plan.flight_delay_s.p95");
-      r.delay_max = metric(report.summary, "plan.flight_delay_s.max");
-      r.energy_kwh = metric(report.summary, "energy.flight_kwh");
+      return study::day_outcome(run_scenario(scenario_, plugins_, o).summary);
     } catch (const std::exception& e) {
-      r.error = e.what();
-      r.passengers = static_cast<int>(passengers_.size());
+      return study::failed_day(e.what(), static_cast<int>(passengers_.size()));
     }
-    return r;
   }
 
  private:
@@ -473,13 +455,6 @@ std::vector<int> sample_days(int days, int wanted, std::uint64_t seed) {
   return all;
 }
 
-Cell opt(double v) {
-  return std::isfinite(v) ? Cell{v} : Cell{};
-}
-Cell opt_int(int v) {
-  return v >= 0 ? Cell{static_cast<std::int64_t>(v)} : Cell{};
-}
-
 // body(i) for i in [0, n) on `threads` workers (0: every core); the first exception stops the
 // others from taking new work and is rethrown. Callers write results into slot i, so the order
 // of the results never depends on the threads.
@@ -512,71 +487,59 @@ void parallel_for(std::size_t n, unsigned threads, const std::function<void(std:
   if (error) std::rethrow_exception(error);
 }
 
-struct Evaluation {
-  std::vector<std::vector<Cell>> validations, cross, resilience, resilient;
-};
-
-// The plans of one distance flown on every cluster's medoid day and on the sample days.
-Evaluation evaluate_distance(const StudySpec& s, const plugin::PluginCatalog& catalog,
-                             double distance_m, const DistanceClusters& dc,
-                             const std::vector<const CellPlan*>& plans,
-                             const std::vector<int>& sample,
-                             const std::vector<sdk::PassengerRequest>& passengers,
-                             const sdk::WindModel& wind, StageProgress& progress) {
-  Evaluation e;
+// The plans of one distance (`cells`: every cell of it, with a plan or not) flown on every
+// cluster's medoid day and on the sample days; what each day counts is study/resilience.hpp.
+study::EvaluationRows evaluate_distance(const StudySpec& s, const plugin::PluginCatalog& catalog,
+                                        double distance_m, const DistanceClusters& dc,
+                                        const std::vector<const CellPlan*>& cells,
+                                        const std::vector<int>& sample,
+                                        const std::vector<sdk::PassengerRequest>& passengers,
+                                        const sdk::WindModel& wind, StageProgress& progress) {
+  study::EvaluationRows e;
   const double mi = miles(distance_m);
-  const auto sample_size = static_cast<std::int64_t>(sample.size());
-  if (plans.empty()) {
-    e.resilient.push_back({mi, Cell{}, Cell{}, Cell{}, sample_size});
-    return e;
-  }
-  DayRunner runner(catalog, calm_scenario(s, distance_m), passengers, wind, s.period_start_unix_s);
-  int best_fleet = -1, best_cluster = -1;
-  double best_share = NAN;
-  for (const CellPlan* cell : plans) {
-    const auto plan_cluster = static_cast<std::int64_t>(cell->cluster);
+  std::vector<std::string> unplanned;
+  for (const CellPlan* cell : cells)
+    if (!cell->plan) unplanned.push_back(cell->status);
+  std::vector<study::PlanResilience> resilience;
+  std::optional<DayRunner> runner;
+  // A failed run is logged and recorded with its message (the `error` columns), like any other.
+  const auto fly = [&](const CellPlan& cell, std::int64_t day, const char* what) {
+    if (!runner)
+      runner.emplace(catalog, calm_scenario(s, distance_m), passengers, wind,
+                     s.period_start_unix_s);
+    check_interrupt();
+    study::DayOutcome r = runner->fly(cell.plan, day);
+    progress.step();
+    if (r.failed())
+      progress.log().warn("study: {} of {} cluster {} on {}: {}", what, distance_label(distance_m),
+                          cell.cluster, day_text(day), r.error);
+    return r;
+  };
+  for (const CellPlan* cell : cells) {
+    if (!cell->plan) continue;
     for (int dcl = 0; dcl < dc.k(); ++dcl) {
-      check_interrupt();
       const int medoid = dc.clustering.medoids[static_cast<std::size_t>(dcl)];
       const std::int64_t day = s.period_start_unix_s + static_cast<std::int64_t>(medoid) * 86400;
-      const DayRun r = runner.fly(cell->plan, day);
-      progress.step();
-      e.cross.push_back({mi, plan_cluster, static_cast<std::int64_t>(dcl), day_text(day),
-                         static_cast<std::int64_t>(r.passengers), opt_int(r.spill)});
-      if (dcl != cell->cluster) continue;
-      e.validations.push_back(
-          {mi, plan_cluster, day_text(day), static_cast<std::int64_t>(cell->fleet),
-           static_cast<std::int64_t>(r.passengers), opt_int(r.spill),
-           static_cast<std::int64_t>(r.planned), static_cast<std::int64_t>(r.flown),
-           opt(r.delay_mean), opt(r.delay_p95), opt(r.delay_max), opt(r.energy_kwh),
-           r.error.empty() ? Cell{} : Cell{r.error}});
-      if (!r.error.empty())
-        progress.log().warn("study: validation of {} cluster {} on {}: {}",
-                            distance_label(distance_m), cell->cluster, day_text(day), r.error);
+      const study::DayOutcome r =
+          fly(*cell, day, dcl == cell->cluster ? "validation" : "cross-evaluation");
+      e.cross.push_back(study::cross_row(mi, cell->cluster, dcl, day_text(day), r));
+      if (dcl == cell->cluster)
+        e.validations.push_back(
+            study::validation_row(mi, cell->cluster, day_text(day), cell->fleet, r));
     }
-    int zero = 0, failed = 0;
-    for (int day : sample) {
-      check_interrupt();
-      const DayRun r =
-          runner.fly(cell->plan, s.period_start_unix_s + static_cast<std::int64_t>(day) * 86400);
-      progress.step();
-      if (r.spill == 0) ++zero;
-      if (!r.error.empty()) ++failed;
+    study::PlanResilience p{cell->cluster, cell->fleet, {}};
+    for (int d : sample) {
+      const std::int64_t day = s.period_start_unix_s + static_cast<std::int64_t>(d) * 86400;
+      const study::DayOutcome r = fly(*cell, day, "sample day");
+      p.count.add(r);
+      e.samples.push_back(study::sample_row(mi, cell->cluster, day_text(day), r));
     }
-    const double share = sample.empty() ? 0.0 : static_cast<double>(zero) / sample.size();
-    e.resilience.push_back({mi, plan_cluster, static_cast<std::int64_t>(cell->fleet), sample_size,
-                            static_cast<std::int64_t>(zero), share,
-                            static_cast<std::int64_t>(failed)});
-    if (share >= s.validation.zero_spill_share - 1e-12 &&
-        (best_fleet < 0 || cell->fleet < best_fleet)) {
-      best_fleet = cell->fleet;
-      best_cluster = cell->cluster;
-      best_share = share;
-    }
+    e.resilience.push_back(study::resilience_row(mi, p));
+    resilience.push_back(p);
   }
-  e.resilient.push_back({mi, opt_int(best_fleet),
-                         best_cluster >= 0 ? Cell{static_cast<std::int64_t>(best_cluster)} : Cell{},
-                         opt(best_share), sample_size});
+  e.resilient.push_back(study::resilient_row(
+      mi, study::resilient_fleet(resilience, s.validation.zero_spill_share, unplanned),
+      static_cast<std::int64_t>(sample.size())));
   return e;
 }
 
@@ -631,8 +594,8 @@ struct Study {
   sdk::PlanningInputs demand_inputs;              // one cell's inputs: its flight demand f
   std::vector<CellPlan> cells;
   int solved = 0;
-  std::vector<int> sample;  // day indices of the resilience runs
-  std::vector<std::vector<Cell>> validation_rows, cross_rows, resilience_rows, resilient_rows;
+  std::vector<int> sample;           // day indices of the resilience runs
+  study::EvaluationRows evaluation;  // validations, cross, sample_runs, resilience, ...
 };
 
 // 3. Plans: one per (distance, cluster), each in its own planner process.
@@ -739,28 +702,44 @@ void plan_stage(Study& st) {
       planning::write_planning_inputs_json(in, inputs_text);
       // The planner process reads the cell's grid, limits and planner from it; τ and κ come
       // from inputs.json, so its wind is still air (the study's wind is not built again).
-      const std::string scenario_yaml = config::to_yaml(calm_doc);
+      // Its description names the cell's distance and cluster (not the base scenario's).
+      sdk::ParamNode cell_doc = calm_doc;
+      cell_doc.set("description",
+                   sdk::ParamNode::make_scalar(study::cell_description(s, cell.distance_m, c)));
+      const std::string scenario_yaml = config::to_yaml(cell_doc);
+      // A description does not change a plan: the key hashes the scenario with the base
+      // scenario's description, so that plans solved before cells had their own stay valid.
+      sdk::ParamNode key_doc = calm_doc;
+      if (const sdk::ParamNode* d = s.scenario_document.find("description"))
+        key_doc.set("description", *d);
+      else
+        std::erase_if(key_doc.entries,
+                      [](const sdk::ParamEntry& e) { return e.key == "description"; });
       config::ContentHash h;
-      h.add("vertisim study plan v1").add(inputs_text.str()).add(scenario_yaml);
+      h.add("vertisim study plan v1").add(inputs_text.str()).add(config::to_yaml(key_doc));
       if (const auto* info = find_plugin(catalog, cell_scenario.planner->name))
         h.add(info->version);
       const std::string key = h.hex();
       const bool done = fs::exists(cell.dir / "plan_summary.json") &&
                         json_text(cell.dir / "plan.key") == key + "\n";
+      const auto publish = [&](const char* name, const std::string& text) {
+        sdk::AtomicFile out(cell.dir / name);
+        out.stream() << text;
+        out.commit();
+      };
+      // The cell's scenario, also beside a plan solved before (whose description may be older).
+      const std::string scenario_text =
+          "# " + s.name + ": the cell " + distance_label(cell.distance_m) + ", cluster " +
+          std::to_string(c) +
+          ", written by vertisim study. Its plan: vertisim plan scenario.yaml --inputs "
+          "inputs.json (tau and kappa of the inputs come from the cluster's centroid, so the wind "
+          "here is still air)\n" +
+          scenario_yaml;
+      if (!done || !fs::exists(cell.dir / "scenario.yaml") ||
+          json_text(cell.dir / "scenario.yaml") != scenario_text)
+        publish("scenario.yaml", scenario_text);
       if (!done) {
         for (const char* f : {"plan_summary.json", "plan.json"}) fs::remove(cell.dir / f);
-        const auto publish = [&](const char* name, const std::string& text) {
-          sdk::AtomicFile out(cell.dir / name);
-          out.stream() << text;
-          out.commit();
-        };
-        publish("scenario.yaml",
-                "# " + s.name + ": the cell " + distance_label(cell.distance_m) + ", cluster " +
-                    std::to_string(c) +
-                    ", written by vertisim study. Its plan: vertisim plan scenario.yaml --inputs "
-                    "inputs.json (tau and kappa of the inputs come from the cluster's centroid, "
-                    "so the wind here is still air)\n" +
-                    scenario_yaml);
         publish("inputs.json", inputs_text.str());
         publish("plan.key", key + "\n");
         ProcessJob job;
@@ -1058,45 +1037,7 @@ std::vector<StudyTable> study_tables(const Study& st) {
                                       {"message", "TEXT"}},
                                      std::move(rows)));
   }
-  tables.push_back(study::table_of("validations",
-                                   {{"distance_mi", "REAL"},
-                                    {"cluster", "INTEGER"},
-                                    {"day", "TEXT"},
-                                    {"fleet", "INTEGER"},
-                                    {"passengers", "INTEGER"},
-                                    {"spill", "INTEGER"},
-                                    {"flights_planned", "INTEGER"},
-                                    {"flights_flown", "INTEGER"},
-                                    {"delay_mean_s", "REAL"},
-                                    {"delay_p95_s", "REAL"},
-                                    {"delay_max_s", "REAL"},
-                                    {"energy_kwh", "REAL"},
-                                    {"error", "TEXT"}},
-                                   st.validation_rows));
-  tables.push_back(study::table_of("cross",
-                                   {{"distance_mi", "REAL"},
-                                    {"plan_cluster", "INTEGER"},
-                                    {"day_cluster", "INTEGER"},
-                                    {"day", "TEXT"},
-                                    {"passengers", "INTEGER"},
-                                    {"spill", "INTEGER"}},
-                                   st.cross_rows));
-  tables.push_back(study::table_of("resilience",
-                                   {{"distance_mi", "REAL"},
-                                    {"plan_cluster", "INTEGER"},
-                                    {"fleet", "INTEGER"},
-                                    {"days", "INTEGER"},
-                                    {"zero_spill_days", "INTEGER"},
-                                    {"share", "REAL"},
-                                    {"failed_days", "INTEGER"}},
-                                   st.resilience_rows));
-  tables.push_back(study::table_of("resilient_fleet",
-                                   {{"distance_mi", "REAL"},
-                                    {"fleet", "INTEGER"},
-                                    {"plan_cluster", "INTEGER"},
-                                    {"share", "REAL"},
-                                    {"sample_days", "INTEGER"}},
-                                   st.resilient_rows));
+  for (StudyTable& t : study::evaluation_tables(st.evaluation)) tables.push_back(std::move(t));
   return tables;
 }
 
@@ -1114,7 +1055,7 @@ std::size_t evaluation_stage(Study& st, const sdk::WindModel& wind) {
           s.distances_m.begin());
       total_runs += static_cast<std::size_t>(st.clusters[d].k()) + st.sample.size();
     }
-  std::vector<Evaluation> evaluations(st.routes.size());
+  std::vector<study::EvaluationRows> evaluations(st.routes.size());
   {
     StageProgress progress("day runs", total_runs);
     // Thousands of runs would each log their fleet, their plan and every aircraft that lands
@@ -1128,21 +1069,22 @@ std::size_t evaluation_stage(Study& st, const sdk::WindModel& wind) {
       ~RestoreLogger() { spdlog::set_default_logger(log); }
     } restore{study_log};
     parallel_for(st.routes.size(), s.jobs, [&](std::size_t d) {
-      std::vector<const CellPlan*> plans;
+      std::vector<const CellPlan*> cells;
       for (const auto& cell : st.cells)
-        if (cell.plan && cell.distance_m == st.routes[d].distance_m) plans.push_back(&cell);
+        if (cell.distance_m == st.routes[d].distance_m) cells.push_back(&cell);
       evaluations[d] = evaluate_distance(s, st.catalog, st.routes[d].distance_m, st.clusters[d],
-                                         plans, st.sample, st.passengers, wind, progress);
+                                         cells, st.sample, st.passengers, wind, progress);
     });
   }
   const auto append = [](auto& to, const auto& from) {
     to.insert(to.end(), from.begin(), from.end());
   };
   for (const auto& e : evaluations) {
-    append(st.validation_rows, e.validations);
-    append(st.cross_rows, e.cross);
-    append(st.resilience_rows, e.resilience);
-    append(st.resilient_rows, e.resilient);
+    append(st.evaluation.validations, e.validations);
+    append(st.evaluation.cross, e.cross);
+    append(st.evaluation.samples, e.samples);
+    append(st.evaluation.resilience, e.resilience);
+    append(st.evaluation.resilient, e.resilient);
   }
   return total_runs;
 }

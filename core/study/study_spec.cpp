@@ -226,7 +226,22 @@ sdk::ParamNode cell_document(const StudySpec& study, double distance_m, std::int
   doc.set("start", scalar(sdk::format_utc_time(static_cast<double>(start_unix_s))));
   doc.set("name",
           scalar(study.name + "-" + number_text(std::round(distance_m / kMile * 10) / 10) + "mi"));
+  // The base scenario's description names its own distance, not this one.
+  doc.set("description", scalar(cell_description(study, distance_m)));
   return doc;
+}
+
+std::string cell_description(const StudySpec& study, double distance_m, int cluster) {
+  const auto& vs = study.base.network.vertiports;
+  std::string text =
+      study.name + ": " + vs[static_cast<std::size_t>(study.origin_index)].id + " and " +
+      vs[static_cast<std::size_t>(study.destination_index)].id + " " +
+      number_text(std::round(distance_m / kMile * 10) / 10) + " miles apart on the " +
+      number_text(std::round(study.course_rad * 180.0 / M_PI * 100) / 100) + " deg course";
+  if (cluster >= 0)
+    text += ", the plan of wind cluster " + std::to_string(cluster) +
+            " (tau and kappa from the cluster's centroid)";
+  return text;
 }
 
 }  // namespace vertisim::study

@@ -103,6 +103,11 @@ StudySpec load_study(const std::filesystem::path& file,
 
 // The base scenario's tree with the destination at `distance_m` along the course (its position
 // written out, so the tree stands alone), `start_unix_s` as its start.
+// Its name and description name the study and the distance (cell_description).
 sdk::ParamNode cell_document(const StudySpec& study, double distance_m, std::int64_t start_unix_s);
+
+// "study-monterey: A and B 120 miles apart on the 13 deg course", and with a cluster
+// ", the plan of wind cluster 3 (tau and kappa from the cluster's centroid)".
+std::string cell_description(const StudySpec& study, double distance_m, int cluster = -1);
 
 }  // namespace vertisim::study

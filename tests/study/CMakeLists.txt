@@ -1,6 +1,7 @@
-# The study: k-means day clustering, the study file and cache keys, and a tiny study run end to
-# end by the real binary (database consistency, figures, report, resume after an interrupt).
-add_executable(study_unit_tests day_clustering_test.cpp study_spec_test.cpp)
+# The study: k-means day clustering, the study file and cache keys, what the evaluation counts,
+# and a tiny study run end to end by the real binary (database consistency, figures, report,
+# resume after an interrupt).
+add_executable(study_unit_tests day_clustering_test.cpp resilience_test.cpp study_spec_test.cpp)
 target_link_libraries(study_unit_tests PRIVATE vertisim_study GTest::gtest_main)
 target_compile_definitions(study_unit_tests PRIVATE VERTISIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(study_unit_tests TEST_PREFIX "study." DISCOVERY_TIMEOUT 60)

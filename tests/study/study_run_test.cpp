@@ -20,6 +20,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "fleet_milp.hpp"
@@ -35,9 +36,9 @@ const std::string kTiny = std::string(VERTISIM_SOURCE_DIR) + "/tests/study/tiny-
 const char* const kFigures[] = {
     "demand",        "energy_clusters", "duration_clusters", "energy_by_cluster", "charging_time",
     "fleet_heatmap", "elbow",           "spill_matrix"};
-const char* const kTables[] = {"study",     "distances",  "flights",        "days",  "clusters",
-                               "centroids", "elbow",      "demand",         "plans", "validations",
-                               "cross",     "resilience", "resilient_fleet"};
+const char* const kTables[] = {
+    "study",  "distances", "flights",     "days",  "clusters",    "centroids",  "elbow",
+    "demand", "plans",     "validations", "cross", "sample_runs", "resilience", "resilient_fleet"};
 
 using Result = cli_support::CliResult;
 
@@ -183,6 +184,32 @@ TEST_F(StudyRun, DatabaseIsConsistent) {
   EXPECT_EQ(db.one("SELECT COUNT(*) FROM cross"), "8");
   EXPECT_EQ(db.one("SELECT COUNT(*) FROM resilience WHERE days != 6"), "0");
   EXPECT_EQ(db.one("SELECT COUNT(*) FROM resilient_fleet"), "2");
+  // What the evaluation counts: spill, safety events and failed runs apart. No run of the tiny
+  // study fails or has a safety event; every sample day is recorded (4 plans x 6 days).
+  EXPECT_EQ(db.one("SELECT COUNT(*) FROM sample_runs"), "24");
+  EXPECT_EQ(db.one("SELECT COUNT(*) FROM resilience WHERE failed_days != 0 OR safety_days != 0"),
+            "0");
+  EXPECT_EQ(db.one("SELECT COUNT(*) FROM sample_runs WHERE error IS NOT NULL OR spill IS NULL OR "
+                   "energy_exhausted != 0 OR reserve_intrusions != 0"),
+            "0");
+  EXPECT_EQ(db.one("SELECT COUNT(*) FROM validations WHERE energy_exhausted != 0 OR "
+                   "reserve_intrusions != 0 OR energy_exhausted IS NULL"),
+            "0");
+  EXPECT_EQ(
+      db.one("SELECT COUNT(*) FROM cross WHERE error IS NOT NULL OR energy_exhausted IS NULL"),
+      "0");
+  // The counts are those of the sample days, and add up.
+  EXPECT_EQ(db.one("SELECT COUNT(*) FROM resilience r JOIN (SELECT distance_mi, plan_cluster, "
+                   "COUNT(*) n, SUM(spill > 0) s, SUM(spill = 0 AND energy_exhausted = 0 AND "
+                   "reserve_intrusions = 0) c FROM sample_runs GROUP BY 1, 2) x USING "
+                   "(distance_mi, plan_cluster) WHERE r.days != x.n OR r.spill_days != x.s OR "
+                   "r.clean_days != x.c OR r.zero_spill_days + r.spill_days + r.failed_days != "
+                   "r.days OR ABS(r.share - 1.0 * r.clean_days / r.days) > 1e-12"),
+            "0");
+  EXPECT_EQ(db.one("SELECT COUNT(*) FROM resilience"), "4");
+  // A resilient fleet, or the cause of there being none.
+  EXPECT_EQ(db.one("SELECT COUNT(*) FROM resilient_fleet WHERE (fleet IS NULL) = (cause IS NULL)"),
+            "0");
   EXPECT_EQ(db.one("SELECT COUNT(*) FROM demand WHERE flights < 0"), "0");
   EXPECT_GT(std::stoi(db.one("SELECT SUM(flights) FROM demand")), 300);
 }
@@ -204,6 +231,22 @@ TEST_F(StudyRun, EveryPlanIsVerifiedAgainstItsOwnInputs) {
     ++plans;
   }
   EXPECT_EQ(plans, 4);
+}
+
+// Each cell's scenario describes its own distance and cluster, not the base scenario's 80 miles.
+TEST_F(StudyRun, CellScenariosDescribeTheirOwnDistance) {
+  ASSERT_EQ(first_.exit_code, 0) << first_.output;
+  for (const auto& [cell, distance] : {std::pair{"d005-c0", "5"}, std::pair{"d005-c1", "5"},
+                                       std::pair{"d080-c0", "80"}, std::pair{"d080-c1", "80"}}) {
+    std::ifstream in(root_ / "a" / "plans" / cell / "scenario.yaml");
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string want = std::string("description: \"tiny-study: A and B ") + distance +
+                             " miles apart on the 13 deg course, the plan of wind cluster " +
+                             cell[6] + " ";
+    EXPECT_NE(text.str().find(want), std::string::npos) << cell << ":\n" << text.str();
+    EXPECT_EQ(text.str().find("80 miles apart, 500 passengers"), std::string::npos) << cell;
+  }
 }
 
 TEST_F(StudyRun, ARerunFliesAndSolvesNothingAgainAndGivesTheSameResults) {

@@ -100,4 +100,19 @@ TEST(StudySpec, PluginVersionsAndAircraftParametersChangeTheKey) {
   EXPECT_NE(vertisim::study::flights_key(s, 80 * kMile, "1.0.0", "1.0.0"), a);
 }
 
+// A cell's scenario describes its own distance (and, for a plan, its cluster), not the base
+// scenario's 80 miles.
+TEST(StudySpec, ACellDescribesItsOwnDistance) {
+  const StudySpec s = load_study(kStudy);
+  const vertisim::sdk::ParamNode doc =
+      vertisim::study::cell_document(s, 120 * kMile, s.demand_day_unix_s);
+  const vertisim::sdk::ParamNode* description = doc.find("description");
+  ASSERT_NE(description, nullptr);
+  EXPECT_EQ(description->scalar, "study-monterey: A and B 120 miles apart on the 13 deg course");
+  EXPECT_EQ(doc.find("name")->scalar, "study-monterey-120mi");
+  EXPECT_EQ(vertisim::study::cell_description(s, 20 * kMile, 3),
+            "study-monterey: A and B 20 miles apart on the 13 deg course, the plan of wind "
+            "cluster 3 (tau and kappa from the cluster's centroid)");
+}
+
 }  // namespace

@@ -31,7 +31,8 @@ import vertisim_figures  # noqa: E402
 
 SCHEMA = """
 CREATE TABLE study(key TEXT PRIMARY KEY, value TEXT);
-CREATE TABLE distances(distance_mi REAL PRIMARY KEY, distance_m REAL, flights_key TEXT);
+CREATE TABLE distances(distance_mi REAL PRIMARY KEY, distance_m REAL, flights_key TEXT,
+                       still_air_energy_ab_kwh REAL, still_air_energy_ba_kwh REAL);
 CREATE TABLE flights(distance_mi REAL, direction TEXT, day TEXT, hour INTEGER, duration_s REAL,
                      energy_kwh REAL, soc_used REAL, below_reserve INTEGER, rta_fallbacks INTEGER);
 CREATE TABLE days(distance_mi REAL, day TEXT, cluster INTEGER, infeasible_hours INTEGER);
@@ -45,19 +46,29 @@ CREATE TABLE centroids(distance_mi REAL, cluster INTEGER, direction TEXT, hour I
 CREATE TABLE elbow(distance_mi REAL, clusters INTEGER, explained REAL, within_ss REAL);
 CREATE TABLE demand(origin TEXT, destination TEXT, step INTEGER, start_s REAL, flights INTEGER);
 CREATE TABLE plans(distance_mi REAL, cluster INTEGER, status TEXT, fleet INTEGER,
-                   objective REAL, best_bound REAL, relative_gap REAL, solve_s REAL,
+                   objective REAL, best_bound REAL, relative_gap REAL,
                    rows INTEGER, columns INTEGER, flights INTEGER, charges INTEGER,
                    charge_time_origin_s REAL, charge_time_destination_s REAL, message TEXT);
 CREATE TABLE validations(distance_mi REAL, cluster INTEGER, day TEXT, fleet INTEGER,
-                         passengers INTEGER, spill INTEGER, flights_planned INTEGER,
+                         passengers INTEGER, spill INTEGER, energy_exhausted INTEGER,
+                         reserve_intrusions INTEGER, flights_planned INTEGER,
                          flights_flown INTEGER, delay_mean_s REAL, delay_p95_s REAL,
-                         delay_max_s REAL, energy_kwh REAL, error TEXT);
+                         delay_max_s REAL, energy_kwh REAL, min_landing_soc REAL,
+                         diversions INTEGER, ground_delays INTEGER, ground_delay_s REAL,
+                         min_energy_priorities INTEGER, error TEXT);
 CREATE TABLE cross(distance_mi REAL, plan_cluster INTEGER, day_cluster INTEGER, day TEXT,
-                   passengers INTEGER, spill INTEGER);
+                   passengers INTEGER, spill INTEGER, energy_exhausted INTEGER,
+                   reserve_intrusions INTEGER, error TEXT);
+CREATE TABLE sample_runs(distance_mi REAL, plan_cluster INTEGER, day TEXT, passengers INTEGER,
+                         spill INTEGER, energy_exhausted INTEGER, reserve_intrusions INTEGER,
+                         min_landing_soc REAL, diversions INTEGER, ground_delays INTEGER,
+                         error TEXT);
 CREATE TABLE resilience(distance_mi REAL, plan_cluster INTEGER, fleet INTEGER, days INTEGER,
-                        zero_spill_days INTEGER, share REAL);
+                        zero_spill_days INTEGER, share REAL, failed_days INTEGER,
+                        spill_days INTEGER, safety_days INTEGER, exhausted_days INTEGER,
+                        reserve_days INTEGER, clean_days INTEGER);
 CREATE TABLE resilient_fleet(distance_mi REAL, fleet INTEGER, plan_cluster INTEGER,
-                             share REAL, sample_days INTEGER);
+                             share REAL, sample_days INTEGER, cause TEXT);
 CREATE TABLE stages(stage TEXT, seconds REAL, detail TEXT);
 """
 
@@ -65,9 +76,18 @@ EXPECTED = ["demand", "energy_clusters", "duration_clusters", "energy_by_cluster
             "charging_time", "fleet_heatmap", "elbow", "spill_matrix"]
 
 
+FAILED_RUN = "audit: aircraft 3's SoC fell below zero"
+
+
 def make_study_db(path, distances=(40.0, 80.0, 120.0), days=30, clusters=3, seed=7,
-                  infeasible=((120.0, 2),), time_limit=((80.0, 1),), empty=()):
-    """Writes a plausible synthetic study database; `empty` names tables left empty."""
+                  infeasible=((120.0, 2),), time_limit=((80.0, 1),), failed_cross=((80.0, 0, 2),),
+                  safety_cross=((40.0, 1, 0),), empty=()):
+    """Writes a plausible synthetic study database; `empty` names tables left empty.
+
+    infeasible / time_limit: (distance, cluster) cells without a plan; failed_cross: (distance,
+    plan cluster, day cluster) runs of the cross-evaluation that failed (spill NULL, error set);
+    safety_cross: runs with an aircraft whose battery ran empty. The largest distance has no
+    resilient fleet: its cause is the best plan's days (resilient_fleet.cause)."""
     rng = random.Random(seed)
     nrng = np.random.default_rng(seed)
     db = sqlite3.connect(path)
@@ -79,7 +99,10 @@ def make_study_db(path, distances=(40.0, 80.0, 120.0), days=30, clusters=3, seed
                 destination_name="San Jose", course_deg="13", period_start=day_names[0],
                 period_end=(start + datetime.timedelta(days)).isoformat(), days=str(days),
                 clusters=str(clusters), focus_distance_mi=str(focus + 1.0), soc_levels="32",
-                step_s="300", explained_threshold="0.7", zero_spill_share="0.95")
+                step_s="300", explained_threshold="0.7", zero_spill_share="0.95",
+                battery_kwh="200", reserve_soc="0.2", wind="wind.synthetic@1 {}",
+                departures_per_day="24", passengers_per_flight="4", clusters_rule="fixed",
+                demand_day="2019-01-01", passengers="1006", sample_days="100")
     db.executemany("INSERT INTO study VALUES (?, ?)", keys.items())
 
     def put(table, rows):
@@ -99,7 +122,8 @@ def make_study_db(path, distances=(40.0, 80.0, 120.0), days=30, clusters=3, seed
     put("demand", demand)
     hours = np.arange(24)
     for dist in distances:
-        put("distances", [(dist, dist * 1609.344, f"flights-{dist:g}")])
+        put("distances", [(dist, dist * 1609.344, f"flights-{dist:g}", base_energy(dist),
+                           base_energy(dist))])
         labels = nrng.integers(0, clusters, days)
         labels[:clusters] = np.arange(clusters)  # every cluster has members
         # cluster c: wind strength (headwind A->B positive), shifts energies and durations
@@ -136,7 +160,8 @@ def make_study_db(path, distances=(40.0, 80.0, 120.0), days=30, clusters=3, seed
         put("centroids", cent)
         put("elbow", [(dist, k, (1.0 - math.exp(-0.35 * (k - 1))) * (0.9 + dist / 2000.0),
                        1000.0 * math.exp(-0.35 * (k - 1))) for k in range(1, 13)])
-        plans, vals, cross, resil = [], [], [], []
+        plans, vals, cross, resil, samples = [], [], [], [], []
+        last = dist == max(distances)
         for c in range(clusters):
             fleet = 6 + int(dist / 40) + c
             status = "optimal"
@@ -146,31 +171,63 @@ def make_study_db(path, distances=(40.0, 80.0, 120.0), days=30, clusters=3, seed
                 status = "time_limit"
             charge = (None, None) if fleet is None else (
                 3600.0 * (2 + dist / 40 + rng.random()), 3600.0 * (1.5 + dist / 60 + rng.random()))
-            plans.append((dist, c, status, fleet, fleet, fleet and fleet - 0.5, 0.02, 12.5, 5000,
+            plans.append((dist, c, status, fleet, fleet, fleet and fleet - 0.5, 0.02, 5000,
                           8000, 0 if fleet is None else 480, 0 if fleet is None else 200,
                           charge[0], charge[1], "" if fleet else "no plan"))
             if fleet is not None:
-                vals.append((dist, c, crow[c][4], fleet, 1006, rng.randint(0, 20), 480, 478,
-                             30.0, 120.0, 600.0, 12000.0, None))
-                zero = rng.randint(80, 100)
-                resil.append((dist, c, fleet, 100, zero, zero / 100.0))
+                vals.append((dist, c, crow[c][4], fleet, 1006, rng.randint(0, 20), 0, 0, 480,
+                             478, 30.0, 120.0, 600.0, 12000.0, 0.31, 0, 2, 240.0, 0, None))
+                # sample days: zero spill + spill + failed = 100; clean = zero spill - safety
+                failed, safety = (2, 1) if last else (0, 0)
+                zero = rng.randint(80, 93 if last else 100) - failed  # last: none reaches 95 %
+                clean = zero - safety
+                resil.append((dist, c, fleet, 100, zero, clean / 100.0, failed,
+                               100 - zero - failed, safety, safety, 0, clean))
+                for k in range(failed):
+                    samples.append((dist, c, day_names[k], 1006, None, None, None, None, None,
+                                    None, FAILED_RUN))
             for dc in range(clusters):
-                if fleet is not None:
+                if fleet is None:
+                    continue
+                if (dist, c, dc) in failed_cross:
+                    cross.append((dist, c, dc, crow[dc][4], 1006, None, None, None, FAILED_RUN))
+                else:
                     cross.append((dist, c, dc, crow[dc][4], 1006,
-                                  0 if dc == c else rng.randint(0, 150)))
+                                  0 if dc == c else rng.randint(0, 150),
+                                  int((dist, c, dc) in safety_cross), 0, None))
         put("plans", plans)
         put("validations", vals)
         put("cross", cross)
         put("resilience", resil)
-        ok = [r for r in resil if r[5] >= 0.95]  # the smallest fleet reaching 95 % zero spill
-        if ok and dist < max(distances):
+        put("sample_runs", samples)
+        ok = [r for r in resil if r[5] >= 0.95]  # the smallest fleet reaching 95 % clean days
+        if ok and not last:
             best = min(ok, key=lambda r: (r[2], r[1]))
-            put("resilient_fleet", [(dist, best[2], best[1], best[5], 100)])
+            put("resilient_fleet", [(dist, best[2], best[1], best[5], 100, None)])
         else:
-            put("resilient_fleet", [(dist, None, None, None, 100)])
+            put("resilient_fleet", [(dist, None, None, None, 100, resilient_cause(resil))])
     put("stages", [("flights", 12.0, ""), ("plans", 300.0, "")])
     db.commit()
     db.close()
+
+
+def base_energy(dist):
+    return dist * 0.9 + 15.0
+
+
+def resilient_cause(resil):
+    """resilient_fleet.cause as the study writes it (core/study/resilience.cpp), from the best
+    plan's days (highest share, then smallest fleet)."""
+    if not resil:
+        return "no plan (infeasible cells)"
+    best = min(resil, key=lambda r: (-r[5], r[2], r[1]))
+    days, failed, spill, safety = best[3], best[6], best[7], best[8]
+    parts = []
+    for n, what in ((spill, "spill"), (safety, "safety events"), (failed, "failed runs")):
+        if n:
+            parts.append(f"{what} on {n}" + (f" of {days} days" if not parts else
+                                              (" day" if n == 1 else " days")))
+    return "; ".join(parts)
 
 
 def png_is_drawn(path):
@@ -296,6 +353,84 @@ class FiguresTest(unittest.TestCase):
         self.assertEqual(r.stderr.strip(),
                          f"vertisim_figures: error: {path}: table elbow has no column explained")
         self.assertEqual(self.run_cli(self.dir, "--only", "demand").returncode, 0)
+
+    def test_spill_matrix_draws_failed_runs_and_missing_plans_as_such(self):
+        make_study_db(os.path.join(self.dir, "study.sqlite"), distances=(40.0, 80.0, 120.0, 150.0),
+                      infeasible=((120.0, 2), (150.0, 0), (150.0, 1), (150.0, 2)))
+        study = vertisim_figures.Study(self.dir)
+        try:
+            panels = vertisim_figures.spill_matrix_cells(study)
+        finally:
+            study.close()
+        self.assertEqual(sorted(panels), [40.0, 80.0, 120.0, 150.0],
+                         "a distance without any plan still has its panel")
+        pcs, dcs, cells = panels[80.0]
+        failed = cells[(0, 2)]  # the run failed: spill NULL in `cross`
+        self.assertEqual(failed.kind, "failed")
+        self.assertIsNone(failed.value, "a failed run has no spill share, not 0 %")
+        self.assertEqual(failed.label, "failed")
+        self.assertEqual(cells[(0, 0)].kind, "spill")
+        self.assertEqual(cells[(0, 0)].value, 0.0)  # a real zero stays a zero
+        # The infeasible plan of cluster 2 at 120 mi: "no plan" on every medoid day.
+        _, dcs120, cells120 = panels[120.0]
+        self.assertEqual([cells120[(2, dc)].kind for dc in dcs120], ["no plan"] * len(dcs120))
+        self.assertTrue(all(c.value is None for c in cells120.values() if c.kind != "spill"))
+        _, _, cells150 = panels[150.0]
+        self.assertEqual({c.kind for c in cells150.values()}, {"no plan"})
+        self.assertTrue(cells[(0, 2)].kind != "spill" and panels[40.0][2][(1, 0)].safety)
+        out = vertisim_figures.draw_all(self.dir, only=["spill_matrix"], formats=["svg"])
+        with open(out[0], encoding="utf-8") as f:
+            svg = f.read()
+        for text in ("failed run (no spill known)", "no plan for the cluster", "safety event",
+                     "150 mi"):
+            self.assertIn(text, svg)
+
+    def test_heatmap_names_why_no_fleet_is_resilient(self):
+        label = vertisim_figures.resilient_label
+        self.assertEqual(label(14, 2, 0.97, None), ("14", "plan 2 · 97 %"))
+        self.assertEqual(label(None, None, None, None), ("none", None))
+        main, sub = label(None, None, None, "spill on 12 of 100 days; failed runs on 2 days")
+        self.assertIsNone(main)
+        self.assertEqual(sub, "spill on 12 of 100 days\nfailed runs on 2 days")
+        path = os.path.join(self.dir, "study.sqlite")
+        make_study_db(path, distances=(40.0, 80.0, 120.0, 150.0),
+                      infeasible=((150.0, 0), (150.0, 1), (150.0, 2)))
+        db = sqlite3.connect(path)
+        causes = dict(db.execute("SELECT distance_mi, cause FROM resilient_fleet "
+                                 "WHERE fleet IS NULL"))
+        db.close()
+        self.assertEqual(causes[150.0], "no plan (infeasible cells)")
+        make_study_db(path + ".2", distances=(40.0, 80.0, 120.0))
+        os.replace(path + ".2", path)
+        db = sqlite3.connect(path)
+        cause = db.execute("SELECT cause FROM resilient_fleet WHERE fleet IS NULL "
+                           "AND distance_mi = 120").fetchone()[0]
+        db.close()
+        self.assertRegex(cause, r"^spill on \d+ of 100 days; safety events on 1 day; "
+                                r"failed runs on 2 days$")
+        out = vertisim_figures.draw_all(self.dir, only=["fleet_heatmap"], formats=["svg"])
+        with open(out[0], encoding="utf-8") as f:
+            svg = f.read()
+        for line in label(None, None, None, cause)[1].split("\n"):
+            self.assertIn(line, svg)
+        self.assertIn("no safety event and no failed run", svg)
+
+    def test_report_states_the_rule_and_the_cause(self):
+        make_study_db(os.path.join(self.dir, "study.sqlite"))
+        r = subprocess.run([sys.executable, os.path.join(MODULE_DIR, "vertisim_report.py"),
+                            self.dir], capture_output=True, text=True, timeout=120)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        with open(os.path.join(self.dir, "report.md"), encoding="utf-8") as f:
+            text = f.read()
+        self.assertIn("with zero spill, no safety event", text)
+        self.assertIn("no failed run", text)
+        db = sqlite3.connect(os.path.join(self.dir, "study.sqlite"))
+        cause = db.execute("SELECT cause FROM resilient_fleet WHERE fleet IS NULL "
+                           "AND distance_mi = 120").fetchone()[0]
+        db.close()
+        self.assertIn(f"none: {cause} (best: ", text)
+        self.assertIn(FAILED_RUN, text, "the sample days' failed runs are listed with their error")
+        self.assertIn("## Resilience: each plan flown on the sample days", text)
 
     def test_import_leaves_rcparams_alone(self):
         self.assertNotEqual(matplotlib.rcParams["svg.hashsalt"], "vertisim")

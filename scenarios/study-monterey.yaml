@@ -46,7 +46,7 @@ demand: {day: 2019-01-01}   # the paper's fixed realisation (ADD 500, alpha 0)
 validation:
   sample_days: 100          # days each plan is flown on (0: every day of the period)
   seed: 1
-  zero_spill_share: 95 %    # a fleet is wind-resilient when this share of days has no spill
+  zero_spill_share: 95 %    # a fleet is wind-resilient when this share of days is clean (no spill, no safety event)
 
 figures: {focus_distance: 80 mi}
 jobs: 0                     # planner processes at a time (0: every core)

@@ -246,6 +246,23 @@ def report(db):
                   table(["mi", "cluster", "days", "first day", "error"],
                         [[f"{d:g}", c, n, first, err] for d, c, n, first, err in failures]), ""]
 
+    has_replays = db.execute("SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' "
+                             "AND name = 'replays'").fetchone()[0]
+    if has_replays:
+        n, exact = db.execute("SELECT COUNT(*), COALESCE(SUM(exact), 0) FROM replays").fetchone()
+        lines += ["## Replay: each plan in its own world", "",
+                  f"{exact} of {n} plans replayed (`planning.replay`: the plan's flight times, "
+                  "SoC use and sessions) were flown exactly as planned: every planned flight in "
+                  "its step by its own aircraft, no recovery, no spill, no safety event.", ""]
+        off = db.execute("SELECT distance_mi, cluster, fleet, flights_planned, flights_flown, "
+                         "off_step, spill, swaps, recharges, energy_exhausted, error FROM replays "
+                         "WHERE exact = 0 ORDER BY distance_mi, cluster").fetchall()
+        if off:
+            lines += [table(["mi", "cluster", "fleet", "planned", "flown", "off step", "spill",
+                             "swaps", "recharges", "exhausted", "error"],
+                            [[f"{r[0]:g}"] + ["" if v is None else v for v in r[1:]]
+                             for r in off]), ""]
+
     statuses = db.execute("SELECT status, COUNT(*) FROM plans GROUP BY status ORDER BY status").fetchall()
     lines += ["## Plans", "",
               "Status counts: " + ", ".join(f"{s} {n}" for s, n in statuses) + ".", ""]

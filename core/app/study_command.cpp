@@ -397,8 +397,10 @@ class DayRunner {
         period_start_(period_start),
         plugins_(load_plugins(catalog, scenario_)) {}
 
-  // The plan flown on the day of `day_unix_s`: what its summary counts, or why the run failed.
-  study::DayOutcome fly(const std::shared_ptr<const sdk::RunPlan>& plan, std::int64_t day_unix_s) {
+  // The plan flown on the day of `day_unix_s` (`replay`: in the plan's own world,
+  // planning.replay): what its summary counts, or why the run failed.
+  study::DayOutcome fly(const std::shared_ptr<const sdk::RunPlan>& plan, std::int64_t day_unix_s,
+                        bool replay = false) {
     try {
       reload_dispatch(catalog_, scenario_, plugins_);
       const study::TimeShiftedWind wind(wind_, static_cast<double>(day_unix_s - period_start_));
@@ -407,6 +409,11 @@ class DayRunner {
       o.wind = &wind;
       o.passengers = &passengers_;
       o.plan = plan;
+      if (replay) {
+        config::Scenario replayed = scenario_;
+        replayed.planning.replay = true;
+        return study::day_outcome(run_scenario(replayed, plugins_, o).summary);
+      }
       return study::day_outcome(run_scenario(scenario_, plugins_, o).summary);
     } catch (const std::exception& e) {
       return study::failed_day(e.what(), static_cast<int>(passengers_.size()));
@@ -503,12 +510,13 @@ study::EvaluationRows evaluate_distance(const StudySpec& s, const plugin::Plugin
   std::vector<study::PlanResilience> resilience;
   std::optional<DayRunner> runner;
   // A failed run is logged and recorded with its message (the `error` columns), like any other.
-  const auto fly = [&](const CellPlan& cell, std::int64_t day, const char* what) {
+  const auto fly = [&](const CellPlan& cell, std::int64_t day, const char* what,
+                       bool replay = false) {
     if (!runner)
       runner.emplace(catalog, calm_scenario(s, distance_m), passengers, wind,
                      s.period_start_unix_s);
     check_interrupt();
-    study::DayOutcome r = runner->fly(cell.plan, day);
+    study::DayOutcome r = runner->fly(cell.plan, day, replay);
     progress.step();
     if (r.failed())
       progress.log().warn("study: {} of {} cluster {} on {}: {}", what, distance_label(distance_m),
@@ -523,9 +531,16 @@ study::EvaluationRows evaluate_distance(const StudySpec& s, const plugin::Plugin
       const study::DayOutcome r =
           fly(*cell, day, dcl == cell->cluster ? "validation" : "cross-evaluation");
       e.cross.push_back(study::cross_row(mi, cell->cluster, dcl, day_text(day), r));
-      if (dcl == cell->cluster)
+      if (dcl == cell->cluster) {
         e.validations.push_back(
             study::validation_row(mi, cell->cluster, day_text(day), cell->fleet, r));
+        // The consistency check between planner and simulator: the plan in its own world.
+        const study::DayOutcome replayed = fly(*cell, day, "replay", true);
+        if (!replayed.failed() && !replayed.flown_as_planned())
+          progress.log().warn("study: the replay of {} cluster {} was not flown as planned",
+                              distance_label(distance_m), cell->cluster);
+        e.replays.push_back(study::replay_row(mi, cell->cluster, cell->fleet, replayed));
+      }
     }
     study::PlanResilience p{cell->cluster, cell->fleet, {}};
     for (int d : sample) {
@@ -1053,7 +1068,8 @@ std::size_t evaluation_stage(Study& st, const sdk::WindModel& wind) {
       const auto d = static_cast<std::size_t>(
           std::find(s.distances_m.begin(), s.distances_m.end(), cell.distance_m) -
           s.distances_m.begin());
-      total_runs += static_cast<std::size_t>(st.clusters[d].k()) + st.sample.size();
+      // Every medoid day, the replay, every sample day.
+      total_runs += static_cast<std::size_t>(st.clusters[d].k()) + 1 + st.sample.size();
     }
   std::vector<study::EvaluationRows> evaluations(st.routes.size());
   {
@@ -1085,6 +1101,7 @@ std::size_t evaluation_stage(Study& st, const sdk::WindModel& wind) {
     append(st.evaluation.samples, e.samples);
     append(st.evaluation.resilience, e.resilience);
     append(st.evaluation.resilient, e.resilient);
+    append(st.evaluation.replays, e.replays);
   }
   return total_runs;
 }

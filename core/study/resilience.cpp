@@ -48,7 +48,32 @@ DayOutcome day_outcome(const sdk::RunSummary& s) {
   const double delay = metric(s, "operations.ground_delay_s");
   r.ground_delay_s = std::isfinite(delay) ? delay : 0.0;
   r.min_energy_priorities = count_of(s, "operations.min_energy_priorities");
+  const auto plan_count = [&](const char* name) {
+    const double v = metric(s, name);
+    return std::isfinite(v) ? static_cast<int>(std::lround(v)) : -1;
+  };
+  r.off_step = plan_count("plan.flights.off_step");
+  r.swaps = plan_count("plan.recovery.swaps");
+  const int extra = plan_count("plan.recovery.extra_charges");
+  const int longer = plan_count("plan.recovery.longer_charges");
+  r.recharges = extra < 0 || longer < 0 ? -1 : extra + longer;
+  r.unassigned = plan_count("plan.tasks_without_rotation");
   return r;
+}
+
+std::vector<Cell> replay_row(double distance_mi, int cluster, int fleet, const DayOutcome& r) {
+  return {distance_mi,
+          static_cast<std::int64_t>(cluster),
+          static_cast<std::int64_t>(fleet),
+          static_cast<std::int64_t>(r.planned),
+          r.failed() ? Cell{} : Cell{static_cast<std::int64_t>(r.flown)},
+          r.failed() ? Cell{} : opt_int(r.off_step),
+          r.failed() ? Cell{} : opt_int(r.spill),
+          r.failed() ? Cell{} : opt_int(r.swaps),
+          r.failed() ? Cell{} : opt_int(r.recharges),
+          r.failed() ? Cell{} : opt_int(r.energy_exhausted),
+          static_cast<std::int64_t>(r.flown_as_planned() ? 1 : 0),
+          opt_text(r.error)};
 }
 
 DayOutcome failed_day(std::string error, int passengers) {
@@ -286,6 +311,20 @@ std::vector<StudyTable> evaluation_tables(EvaluationRows rows) {
                              {"sample_days", "INTEGER"},
                              {"cause", "TEXT"}},
                             std::move(rows.resilient)));
+  tables.push_back(table_of("replays",
+                            {{"distance_mi", "REAL"},
+                             {"cluster", "INTEGER"},
+                             {"fleet", "INTEGER"},
+                             {"flights_planned", "INTEGER"},
+                             {"flights_flown", "INTEGER"},
+                             {"off_step", "INTEGER"},
+                             {"spill", "INTEGER"},
+                             {"swaps", "INTEGER"},
+                             {"recharges", "INTEGER"},
+                             {"energy_exhausted", "INTEGER"},
+                             {"exact", "INTEGER"},
+                             {"error", "TEXT"}},
+                            std::move(rows.replays)));
   return tables;
 }
 

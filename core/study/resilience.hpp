@@ -33,6 +33,8 @@ struct DayOutcome {
   double min_landing_soc = NAN;
   int diversions = -1, ground_delays = -1, min_energy_priorities = -1;
   double ground_delay_s = NAN;
+  // Plan adherence (dispatch.optimized's plan.* metrics; -1 when absent).
+  int off_step = -1, swaps = -1, recharges = -1, unassigned = -1;
   std::string error;  // not empty: the run failed
 
   bool failed() const { return !error.empty(); }
@@ -43,6 +45,13 @@ struct DayOutcome {
   }
   // What the resilience rule asks of a day: zero spill, no safety event, no failure.
   bool clean() const { return !failed() && spill == 0 && !safety_event(); }
+  // What a replay of a verified plan must give (docs/study.md, "Replay"): every planned flight
+  // flown in its planned step by the aircraft the plan's decomposition names, no recovery, no
+  // spill, no safety event.
+  bool flown_as_planned() const {
+    return clean() && planned > 0 && flown == planned && off_step == 0 && swaps == 0 &&
+           recharges == 0 && unassigned == 0;
+  }
 };
 
 // The outcome of a day whose run finished, from its summary.
@@ -91,8 +100,11 @@ Cell opt_int(int v);                     // NULL when negative
 Cell opt_text(const std::string& text);  // NULL when empty
 
 struct EvaluationRows {
-  std::vector<std::vector<Cell>> validations, cross, samples, resilience, resilient;
+  std::vector<std::vector<Cell>> validations, cross, samples, resilience, resilient, replays;
 };
+
+// A plan replayed in its own world (planning.replay) on its cluster's medoid day.
+std::vector<Cell> replay_row(double distance_mi, int cluster, int fleet, const DayOutcome& r);
 
 // A plan flown on its own cluster's medoid day.
 std::vector<Cell> validation_row(double distance_mi, int cluster, const std::string& day, int fleet,
@@ -107,7 +119,7 @@ std::vector<Cell> resilience_row(double distance_mi, const PlanResilience& p);
 std::vector<Cell> resilient_row(double distance_mi, const ResilientFleet& r,
                                 std::int64_t sample_days);
 
-// validations, cross, sample_runs, resilience, resilient_fleet.
+// validations, cross, sample_runs, resilience, resilient_fleet, replays.
 std::vector<StudyTable> evaluation_tables(EvaluationRows rows);
 
 }  // namespace vertisim::study

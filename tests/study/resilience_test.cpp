@@ -172,6 +172,7 @@ TEST(Resilience, RowsMatchTheirTablesAndAFailedRunHasNullCounts) {
   const PlanResilience p = plan(1, 30, 3, 1, 1, 1);
   rows.resilience.push_back(resilience_row(80, p));
   rows.resilient.push_back(resilient_row(80, resilient_fleet({p}, 0.95, {}), 6));
+  rows.replays.push_back(replay_row(80, 1, 30, f));
   const std::vector<StudyTable> tables = evaluation_tables(rows);
   std::map<std::string, std::vector<std::string>> columns;
   for (const StudyTable& t : tables) {
@@ -182,7 +183,8 @@ TEST(Resilience, RowsMatchTheirTablesAndAFailedRunHasNullCounts) {
       EXPECT_EQ(cells.size(), t.columns.size()) << t.name << " row " << i;
     }
   }
-  ASSERT_EQ(columns.size(), 5u);
+  ASSERT_EQ(columns.size(), 6u);
+  EXPECT_EQ(rows.replays[0].size(), columns["replays"].size());
   EXPECT_EQ(rows.validations[0].size(), columns["validations"].size());
   EXPECT_EQ(rows.cross[0].size(), columns["cross"].size());
   EXPECT_EQ(rows.samples[0].size(), columns["sample_runs"].size());
@@ -217,6 +219,34 @@ TEST(Resilience, RowsMatchTheirTablesAndAFailedRunHasNullCounts) {
   EXPECT_EQ(
       at("resilient_fleet", rows.resilient[0], "cause"),
       Cell{std::string("spill on 1 of 6 days; safety events on 1 day; failed runs on 1 day")});
+}
+
+}  // namespace
+
+namespace {
+
+// A replay counts as flown as planned only when every planned flight was flown in its step by
+// its own aircraft with no recovery, no spill and no safety event; a plan-less run never is.
+TEST(Resilience, AReplayIsFlownAsPlannedOnlyWithEveryFlightOnStepAndNoRecovery) {
+  const auto replay = [](double flown, double off_step, double swaps, double longer) {
+    return day_outcome(summary({{"passengers.arrived", 100},
+                                {"passengers.unserved", 0},
+                                {"plan.flights.planned", 40},
+                                {"plan.flights.flown", flown},
+                                {"plan.flights.off_step", off_step},
+                                {"plan.recovery.swaps", swaps},
+                                {"plan.recovery.extra_charges", 0},
+                                {"plan.recovery.longer_charges", longer},
+                                {"plan.tasks_without_rotation", 0}}));
+  };
+  EXPECT_TRUE(replay(40, 0, 0, 0).flown_as_planned());
+  EXPECT_FALSE(replay(39, 0, 0, 0).flown_as_planned());
+  EXPECT_FALSE(replay(40, 1, 0, 0).flown_as_planned());
+  EXPECT_FALSE(replay(40, 0, 1, 0).flown_as_planned());
+  EXPECT_FALSE(replay(40, 0, 0, 2).flown_as_planned());
+  EXPECT_FALSE(day(0).flown_as_planned());  // no plan metrics: not a replay
+  const std::vector<Cell> row = replay_row(80, 1, 30, replay(40, 0, 0, 0));
+  EXPECT_EQ(std::get<std::int64_t>(row[10]), 1);  // exact
 }
 
 }  // namespace

@@ -36,9 +36,10 @@ const std::string kTiny = std::string(VERTISIM_SOURCE_DIR) + "/tests/study/tiny-
 const char* const kFigures[] = {
     "demand",        "energy_clusters", "duration_clusters", "energy_by_cluster", "charging_time",
     "fleet_heatmap", "elbow",           "spill_matrix"};
-const char* const kTables[] = {
-    "study",  "distances", "flights",     "days",  "clusters",    "centroids",  "elbow",
-    "demand", "plans",     "validations", "cross", "sample_runs", "resilience", "resilient_fleet"};
+const char* const kTables[] = {"study",      "distances",       "flights", "days",
+                               "clusters",   "centroids",       "elbow",   "demand",
+                               "plans",      "validations",     "cross",   "sample_runs",
+                               "resilience", "resilient_fleet", "replays"};
 
 using Result = cli_support::CliResult;
 
@@ -182,6 +183,12 @@ TEST_F(StudyRun, DatabaseIsConsistent) {
   // The cross-evaluation: each plan on each cluster's medoid day (2 x 2 per distance), and the
   // resilience runs on the sample days.
   EXPECT_EQ(db.one("SELECT COUNT(*) FROM cross"), "8");
+  // Every plan replayed in its own world is flown exactly as planned (docs/study.md, "Replay").
+  EXPECT_EQ(db.one("SELECT COUNT(*) FROM replays"), "4");
+  EXPECT_EQ(
+      db.one("SELECT COUNT(*) FROM replays WHERE exact = 1 AND flights_flown = "
+             "flights_planned AND off_step = 0 AND spill = 0 AND swaps = 0 AND error IS NULL"),
+      "4");
   EXPECT_EQ(db.one("SELECT COUNT(*) FROM resilience WHERE days != 6"), "0");
   EXPECT_EQ(db.one("SELECT COUNT(*) FROM resilient_fleet"), "2");
   // What the evaluation counts: spill, safety events and failed runs apart. No run of the tiny

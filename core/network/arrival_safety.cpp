@@ -181,16 +181,7 @@ void DaySimulation::consider_diversion(AircraftAgent& a) {
   Vertiport& d = day_.port(a.destination);
   if (!d.pads->withdraw(a.pad_request)) return;  // a pad was granted in this tick after all
   DayCounters& count = day_.counters;
-  const double hold = now - a.fix_s;
-  a.hold_energy_j = a.hold_power_w * hold;
-  settle_soc(a, soc, "holding before a diversion");
-  ++count.holds;
-  ++d.holds;
-  count.hold_s += hold;
-  d.hold_s += hold;
-  count.max_hold_s = std::max(count.max_hold_s, hold);
-  d.max_hold_s = std::max(d.max_hold_s, hold);
-  recorder_.hold(a, hold);
+  end_hold(a);
   // The flight so far counts as flown energy; the diversion is a leg of its own.
   for (std::size_t k = 0; k < kPhases; ++k) count.phase_energy_j[k] += a.leg.phase_energy_j[k];
   count.hold_energy_j += a.hold_energy_j;

@@ -359,29 +359,35 @@ void DaySimulation::reach_fix(AircraftAgent& a) {
 
 void DaySimulation::start_landing(AircraftAgent& a) {
   Vertiport& v = day_.port(a.destination);
-  DayCounters& count = day_.counters;
   const double now = day_.now_s();
-  const double hold = now - a.fix_s;
   a.waiting = Waiting::none;
-  if (hold > 0.0) {
-    ++count.holds;
-    ++v.holds;
-    count.hold_s += hold;
-    v.hold_s += hold;
-    count.max_hold_s = std::max(count.max_hold_s, hold);
-    v.max_hold_s = std::max(v.max_hold_s, hold);
-    a.hold_energy_j = a.hold_power_w * hold;
-    // At most to empty: the exhaustion event of the hold ends it there, unless the FATO was
-    // granted in that very tick.
-    settle_soc(a, std::max(0.0, a.soc - a.hold_energy_j / day_.inputs.aircraft.battery_capacity_j),
-               "holding");
-    recorder_.hold(a, hold);
-  }
+  end_hold(a);
   a.fato_at = a.destination;
   a.vertiport = a.destination;
   a.landing_s = now;
   v.count_movement(now);
   set_activity(a, Activity::landing);
+}
+
+// The hold at the fix since fix_s, if any: counted, its energy (at the hold power) settled, and
+// recorded.
+void DaySimulation::end_hold(AircraftAgent& a) {
+  const double hold = day_.now_s() - a.fix_s;
+  if (!(hold > 0.0)) return;
+  Vertiport& v = day_.port(a.destination);
+  DayCounters& count = day_.counters;
+  ++count.holds;
+  ++v.holds;
+  count.hold_s += hold;
+  v.hold_s += hold;
+  count.max_hold_s = std::max(count.max_hold_s, hold);
+  v.max_hold_s = std::max(v.max_hold_s, hold);
+  a.hold_energy_j = a.hold_power_w * hold;
+  // At most to empty: the exhaustion event of the hold ends it there, unless the FATO was
+  // granted in that very tick.
+  settle_soc(a, std::max(0.0, a.soc - a.hold_energy_j / day_.inputs.aircraft.battery_capacity_j),
+             "holding");
+  recorder_.hold(a, hold);
 }
 
 void DaySimulation::touch_down(AircraftAgent& a) {

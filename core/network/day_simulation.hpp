@@ -116,6 +116,7 @@ class DaySimulation final : private PolicyPort::Operations {
   void lift_off(AircraftAgent& a);
   void reach_fix(AircraftAgent& a);
   void start_landing(AircraftAgent& a);
+  void end_hold(AircraftAgent& a);
   void touch_down(AircraftAgent& a);
   void deliver_passengers(AircraftAgent& a);
   void park(AircraftAgent& a);

@@ -21,8 +21,10 @@
 // Command validation:
 //   fly:    aircraft known and idle; destination known, another vertiport, with parking pads;
 //           0 <= max_passengers <= seats; SoC − estimate_flight(origin, destination, boarding
-//           passengers, now).soc_used >= reserve. It boards min(max_passengers, waiting) of the
-//           passengers waiting there for that destination, longest waiting first.
+//           passengers, now).soc_used >= reserve, and also after the hold to expect at the
+//           destination (arrival_safety.cpp). It boards min(max_passengers, waiting) of the
+//           passengers waiting there for that destination, longest waiting first; the flight
+//           may then be held on the ground until the destination has a pad in sight.
 //   charge: aircraft known and idle at a vertiport with chargers; SoC < target <= 1. Queues (FIFO)
 //           when every charger is busy; cannot be interrupted.
 //   wake_at: a finite time (else refused and counted). Rounded to the nearest tick; a time at or
@@ -34,6 +36,9 @@
 // NetworkView: estimate_flight() is gate to gate: taxi out + the flight leg (lift-off to
 // touchdown) + taxi in, without queueing or holding; the energy is the leg's. aircraft().soc is
 // the SoC at the current time, also during a flight (drawn down phase by phase).
+//
+// Safety (arrival_safety.cpp): ground delay, minimum-energy priority, diversion; a battery that
+// runs empty in the air is a recorded event (the aircraft leaves the day), not an error.
 //
 // Event order at equal times: state changes (kernel priority 0) before policy wakeups (10).
 // The policy is called synchronously when passengers arrive, aircraft become idle and charges

@@ -76,3 +76,19 @@ INSTANTIATE_TEST_SUITE_P(
     [](const testing::TestParamInfo<Case>& info) { return std::string(info.param.name); });
 
 }  // namespace
+
+namespace {
+
+// A replay needs a plan-driven dispatch: with the scenario's heuristic it is refused at the key
+// that asked for it, before the day runs (bad input: exit 2).
+TEST(PlanReplayInput, AReplayWithoutAPlanDrivenDispatchIsRefusedAtItsKey) {
+  const cli_support::CliResult r = cli_support::run_cli(
+      VERTISIM_CLI, "run " + kScenarios + "monterey.yaml --set planning.replay=true --no-outputs");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--set:1:17: planning.replay: a replay flies a fleet plan, but dispatch "
+                          "'dispatch.on_demand' does not fly one"),
+            std::string::npos)
+      << r.output;
+}
+
+}  // namespace

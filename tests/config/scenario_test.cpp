@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numbers>
 
 #include "config/yaml_tree.hpp"
@@ -214,6 +215,30 @@ TEST(Scenario, PlanningSection) {
   EXPECT_EQ(s.planning.soc_levels, 8);
   EXPECT_DOUBLE_EQ(s.planning.max_wait_s, 120.0);
   EXPECT_FALSE(s.planning.limit_parking);
+}
+
+// The safety rules of the day (network/arrival_safety.cpp) and the replay switch: defaults, the
+// values given, and a diversion margin above the minimum-energy one refused where it is written.
+TEST(Scenario, OperationsSafetyRulesAndReplay) {
+  const Scenario d = parse(kMinimal);
+  EXPECT_TRUE(d.operations.ground_delay);
+  EXPECT_TRUE(std::isinf(d.operations.max_ground_delay_s));
+  EXPECT_DOUBLE_EQ(d.operations.min_energy_margin, 0.05);
+  EXPECT_DOUBLE_EQ(d.operations.diversion_margin, 0.0);
+  EXPECT_FALSE(d.planning.replay);
+  const Scenario s = parse(kMinimal +
+                           "operations: {ground_delay: false, max_ground_delay: 20 min, "
+                           "min_energy_margin: 0.1, diversion_margin: 0.02}\n"
+                           "planning: {replay: true}\n");
+  EXPECT_FALSE(s.operations.ground_delay);
+  EXPECT_DOUBLE_EQ(s.operations.max_ground_delay_s, 1200.0);
+  EXPECT_DOUBLE_EQ(s.operations.min_energy_margin, 0.1);
+  EXPECT_DOUBLE_EQ(s.operations.diversion_margin, 0.02);
+  EXPECT_TRUE(s.planning.replay);
+  const std::string bad =
+      error_in(kMinimal + "operations: {min_energy_margin: 0.05, diversion_margin: 0.1}\n");
+  EXPECT_NE(bad.find("operations.diversion_margin: the diversion margin"), std::string::npos)
+      << bad;
 }
 
 TEST(Scenario, ValueForms) {

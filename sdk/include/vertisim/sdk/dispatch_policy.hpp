@@ -3,8 +3,11 @@
 //
 // A policy never touches the simulation directly. On every network event the host hands it a
 // read-only NetworkView and a CommandSink; commands are validated by the host (aircraft exists,
-// is idle at the right vertiport, has the energy for the flight plus reserve, ...). A rejected
-// command returns its reason, is logged and counted, and the run goes on.
+// is idle at the right vertiport, has the energy for the flight and the hold to expect at the
+// destination plus reserve, ...). A rejected command returns its reason, is logged and counted,
+// and the run goes on. An accepted flight may wait on the ground (state departing) until its
+// destination has a pad in sight; an aircraft whose battery ran empty in the air is
+// out_of_service for the rest of the day (docs/architecture.md §5.5).
 //
 // Time. Every time a policy sees or gives is in seconds (a double) since the start of the
 // simulated period (ScenarioInfo::start_unix_s is time 0). The host's clock advances in ticks of

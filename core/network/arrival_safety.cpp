@@ -17,17 +17,21 @@
 // planned flight between the same vertiports (while that step has planned departures left) —
 // of the day, or of the next day flown in the drain period — holds that flight's arrival slot
 // (the plan keeps the destination within its pads at the arrival step) and is not
-// ground-delayed. Other departures (late ones beyond their step) follow the rule above.
+// ground-delayed. Other departures (late ones beyond their step) follow the rule above. (A slot
+// is not withdrawn when the destination runs fuller than planned: the pads in use cannot tell an
+// aircraft that landed early — inside the rounding of τ — from one whose departure is late, and
+// withdrawing slots for the first put plan-driven days off plan.)
 //
 // Minimum energy. A holder whose SoC reaches the reserve + `min_energy_margin` declares minimum
 // energy: its pad request moves ahead of every normal one, and it gets the next FATO ahead of
 // departures and other arrivals (minimum-energy holders among themselves in the order they
 // declared, i.e. least energy first at equal hold power).
 //
-// Diversion. A holder still without a pad when its SoC reaches the reserve + `diversion_margin`
-// diverts to the nearest other vertiport (by flight time) that has a pad in sight and that it
-// can reach without running empty; its passengers deboard there (counted as diverted). With no
-// such vertiport it keeps holding, with priority.
+// Diversion. A holder still without a pad when its SoC reaches the floor — the reserve +
+// `diversion_margin`: the hold cannot be absorbed above it — diverts to the nearest other
+// vertiport (by flight time) that has a pad in sight and that it reaches without running empty;
+// its passengers deboard there (counted as diverted). With no such vertiport it keeps holding,
+// with priority.
 //
 // Exhaustion. If the battery still runs empty in the air (a policy that ignores the rules, a
 // wind the aircraft cannot fly in), that is a recorded safety event (safety.energy_exhausted):
@@ -161,20 +165,29 @@ void DaySimulation::declare_min_energy(AircraftAgent& a) {
   recorder_.min_energy(a, day_.soc_now(a));
 }
 
-// The hold so far is settled; with an alternate in reach the pad request is withdrawn (which
-// ends the arrival process) and a diversion flight starts.
+// The leg from the fix of a's destination to vertiport v, already airborne (no hover climb).
+FlightLeg DaySimulation::alternate_leg(const AircraftAgent& a, int v) const {
+  FlightLeg l = day_.leg(a.destination, v, static_cast<int>(a.on_board.size()), day_.now_s());
+  l.energy_j -= l.energy(FlightPhase::hover_climb);
+  l.duration_s -= l.duration(FlightPhase::hover_climb);
+  l.phase_energy_j[flight::phase_index(FlightPhase::hover_climb)] = 0.0;
+  l.phase_duration_s[flight::phase_index(FlightPhase::hover_climb)] = 0.0;
+  l.soc_used = l.energy_j / day_.inputs.aircraft.battery_capacity_j;
+  return l;
+}
+
+// The hold so far is settled; with an alternate that has a pad in sight and is reached without
+// running empty, the pad request is withdrawn (which ends the arrival process) and a diversion
+// flight starts.
 void DaySimulation::consider_diversion(AircraftAgent& a) {
   const double now = day_.now_s();
   const double soc = day_.soc_now(a);
-  const int passengers = static_cast<int>(a.on_board.size());
   int best = -1;
   FlightLeg best_leg;
   for (int v = 0; v < day_.vertiport_count(); ++v) {
     if (v == a.destination || !day_.port(v).pads || !pad_in_sight(v, -1)) continue;
-    FlightLeg l = day_.leg(a.destination, v, passengers, now);
-    // Already airborne at the fix: no hover climb.
-    const double climb_j = l.energy(FlightPhase::hover_climb);
-    if (soc - (l.energy_j - climb_j) / day_.inputs.aircraft.battery_capacity_j < 0.0) continue;
+    const FlightLeg l = alternate_leg(a, v);
+    if (soc - l.soc_used < 0.0) continue;
     if (best < 0 || l.duration_s < best_leg.duration_s) best = v, best_leg = l;
   }
   if (best < 0) return;  // nowhere to go: it keeps holding, with priority
@@ -195,11 +208,6 @@ void DaySimulation::consider_diversion(AircraftAgent& a) {
   a.diverted_from = a.destination;
   a.origin = a.destination;
   a.destination = best;
-  best_leg.energy_j -= best_leg.energy(FlightPhase::hover_climb);
-  best_leg.duration_s -= best_leg.duration(FlightPhase::hover_climb);
-  best_leg.phase_energy_j[flight::phase_index(FlightPhase::hover_climb)] = 0.0;
-  best_leg.phase_duration_s[flight::phase_index(FlightPhase::hover_climb)] = 0.0;
-  best_leg.soc_used = best_leg.energy_j / day_.inputs.aircraft.battery_capacity_j;
   a.leg = best_leg;
   a.liftoff_s = now;
   a.soc_liftoff = a.soc;

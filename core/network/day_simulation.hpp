@@ -140,6 +140,7 @@ class DaySimulation final : private PolicyPort::Operations {
   void watch_energy(AircraftAgent& a);
   void declare_min_energy(AircraftAgent& a);
   void consider_diversion(AircraftAgent& a);
+  FlightLeg alternate_leg(const AircraftAgent& a, int vertiport) const;
   void exhaust(AircraftAgent& a, double soc, const std::string& where);
 
   void place_fleet();

@@ -72,17 +72,20 @@ FlightLeg DayState::flight_leg(int origin, int destination, int passengers, doub
       static_cast<long long>(std::floor(command_s / in.step_s + 1e-9)) % std::max(1, in.steps);
   const std::size_t cell = in.index(origin, destination, static_cast<int>(step));
   if (cell >= in.flight_steps.size()) return l;
-  const double ground = inputs.operations.boarding_s +
-                        vertiports[static_cast<std::size_t>(origin)].layout.taxi_out_s +
-                        vertiports[static_cast<std::size_t>(destination)].layout.taxi_in_s +
-                        inputs.operations.deboarding_s;
+  // The leg starts at the real lift-off, or — asked at the command — after the boarding and
+  // the taxi out; it leaves the taxi in and the deboarding before the plan's free time.
+  const double start_s =
+      std::max(liftoff_s, command_s + inputs.operations.boarding_s +
+                              vertiports[static_cast<std::size_t>(origin)].layout.taxi_out_s);
+  const double after_s = vertiports[static_cast<std::size_t>(destination)].layout.taxi_in_s +
+                         inputs.operations.deboarding_s;
   // Free at the destination by the end of the plan's τ steps from the command's step (an arc
   // of step t ends at step t + τ, also when commanded late in its step): the engine's leg when it
   // fits (the rest of the rounded-up τ is waited out there, as the plan does), else the leg that
   // fits.
   const double free_s =
       (std::floor(command_s / in.step_s + 1e-9) + in.flight_steps[cell]) * in.step_s;
-  const double duration = std::min(l.duration_s, std::max(0.0, free_s - command_s - ground));
+  const double duration = std::min(l.duration_s, std::max(0.0, free_s - start_s - after_s));
   const double energy = in.flight_levels[cell] * in.level_soc * inputs.aircraft.battery_capacity_j;
   // The engine's phases keep their shape; their times and energies are scaled to the plan's.
   const double t_scale = l.duration_s > 0.0 ? duration / l.duration_s : 0.0;

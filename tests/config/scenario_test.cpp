@@ -218,7 +218,8 @@ TEST(Scenario, PlanningSection) {
 }
 
 // The safety rules of the day (network/arrival_safety.cpp) and the replay switch: defaults, the
-// values given, and a diversion margin above the minimum-energy one refused where it is written.
+// values given, a margin outside its range and a diversion margin above the minimum-energy one
+// refused where they are written.
 TEST(Scenario, OperationsSafetyRulesAndReplay) {
   const Scenario d = parse(kMinimal);
   EXPECT_TRUE(d.operations.ground_delay);
@@ -235,10 +236,13 @@ TEST(Scenario, OperationsSafetyRulesAndReplay) {
   EXPECT_DOUBLE_EQ(s.operations.min_energy_margin, 0.1);
   EXPECT_DOUBLE_EQ(s.operations.diversion_margin, 0.02);
   EXPECT_TRUE(s.planning.replay);
-  const std::string bad =
-      error_in(kMinimal + "operations: {min_energy_margin: 0.05, diversion_margin: 0.1}\n");
-  EXPECT_NE(bad.find("operations.diversion_margin: the diversion margin"), std::string::npos)
+  const std::string bad = error_in(kMinimal + "operations: {diversion_margin: 2}\n");
+  EXPECT_NE(bad.find("operations.diversion_margin: value 2 is out of range"), std::string::npos)
       << bad;
+  const std::string above =
+      error_in(kMinimal + "operations: {min_energy_margin: 0.05, diversion_margin: 0.1}\n");
+  EXPECT_NE(above.find("operations.diversion_margin: the diversion margin"), std::string::npos)
+      << above;
 }
 
 TEST(Scenario, ValueForms) {

@@ -330,8 +330,15 @@ void OptimizedDispatch::serve(const sdk::NetworkView& view, sdk::CommandSink& co
     // Swap: another aircraft idle there that can fly it and whose own next task is not due;
     // the one whose next task is latest (none: latest), then the lowest id.
     std::vector<std::pair<double, int>> others;  // (next task's due time, id)
-    // Not idle there yet in the tick it is due: it may become so later in this tick.
-    const bool late = here || tick_settled || now > t.due_s + kTimeEps;
+    // Not idle there yet in the tick it is due: it may become so later in this tick. Already
+    // down at the origin (landing, taxiing in, deboarding): it is waited for, not swapped.
+    bool landed_here = false;
+    if (!here && own >= 0) {
+      const sdk::AircraftStatus o = view.aircraft(own);
+      landed_here = o.vertiport == t.vertiport && (o.state == sdk::AircraftState::arriving ||
+                                                   o.state == sdk::AircraftState::deboarding);
+    }
+    const bool late = here || (!landed_here && (tick_settled || now > t.due_s + kTimeEps));
     for (int id = 0; late && id < n; ++id) {
       const auto u = static_cast<std::size_t>(id);
       if (id == own || !free[u] || at[u] != t.vertiport || !able(id)) continue;

@@ -37,7 +37,8 @@
 //    Its delay (command time - due time) is measured; a flight commanded at or after the end of
 //    its planned step (due + step_s) is counted in plan.flights.off_step.
 //  - swap (plan.recovery.swaps): a due flight whose own aircraft is not idle at the origin (once
-//    every state change of the due tick is done: from the due time's wakeup on), or is
+//    every state change of the due tick is done: from the due time's wakeup on; one already
+//    down there — landing, taxiing in, deboarding — is waited for), or is
 //    idle there without the energy for it (SoC - estimate_flight(origin, destination, boarding,
 //    now).soc_used below the reserve, the host's rule, or the host refuses the command: it may
 //    count more, e.g. an expected hold), goes to another aircraft idle there that can fly it

@@ -1,6 +1,6 @@
 #pragma once
-// The exact decomposition of a fleet plan's flow into aircraft itineraries (DESIGN.md §8 "Plan
-// replay"; docs/plugins.md, dispatch.optimized).
+// The exact decomposition of a fleet plan's flow into aircraft itineraries (docs/plugins.md,
+// dispatch.optimized; docs/architecture.md §5.5, "Replay").
 //
 // A verified plan is an integer circulation on the (vertiport i, SoC level k, step t) network:
 // flights u_ij^k(t) from (i, k, t) to (j, k - κ, t + τ), charge sessions from (i, x, t) to
